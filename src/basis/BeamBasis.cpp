@@ -1,0 +1,159 @@
+#include "basis/BeamBasis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace monotower {
+
+void legendre(int k, double a, double& p, double& dp, double& ddp) {
+  // P_0 = 1, P_1 = a, k P_k = (2k-1) a P_{k-1} - (k-1) P_{k-2};
+  // P_k' = a P_{k-1}' + k P_{k-1};  P_k'' = a P_{k-1}'' + (k+1) P_{k-1}'  (section 4.3).
+  double p0 = 1, d0 = 0, dd0 = 0;
+  if (k == 0) {
+    p = 1, dp = 0, ddp = 0;
+    return;
+  }
+  double p1 = a, d1 = 1, dd1 = 0;
+  for (int n = 2; n <= k; ++n) {
+    const double p2 = ((2 * n - 1) * a * p1 - (n - 1) * p0) / n;
+    const double d2 = a * d1 + n * p1;
+    const double dd2 = a * dd1 + (n + 1) * d1;
+    p0 = p1, d0 = d1, dd0 = dd1;
+    p1 = p2, d1 = d2, dd1 = dd2;
+  }
+  (void)d0;
+  (void)dd0;
+  p = p1, dp = d1, ddp = dd1;
+}
+
+BeamBasis::BeamBasis(const Model& model)
+    : L_(model.tower.length), l2_(model.tower.caisson_height), h1_(model.tower.shaft_bottom) {
+  const auto& n = model.discretisation.beam_functions;
+  if (!model.soil.rigid) {
+    functions_.push_back({Kind::Constant, 0, 1.0});
+    functions_.push_back({Kind::Linear, 0, 1.0});
+  }
+  for (int k = 0; k < n[0]; ++k) functions_.push_back({Kind::Set59, k, 1.0});
+  for (int k = 0; k < n[1]; ++k) functions_.push_back({Kind::Set60, k, 1.0});
+  for (int k = 0; k < n[2]; ++k) functions_.push_back({Kind::Set61, k, 1.0});
+  // Scale each function to max |xi| = 1 on [0, L] (sampled finely, plus the breakpoints).
+  for (auto& f : functions_) {
+    double m = 0, v, d1, d2;
+    const int samples = 4000;
+    for (int i = 0; i <= samples; ++i) {
+      raw(f, L_ * i / samples, v, d1, d2);
+      m = std::max(m, std::abs(v));
+    }
+    for (double z : {h1_, l2_, L_}) {
+      raw(f, z, v, d1, d2);
+      m = std::max(m, std::abs(v));
+    }
+    f.scale = m > 0 ? 1.0 / m : 1.0;
+  }
+}
+
+// (z - z0)^2 P_k(alpha) with alpha = (2z - zb - z0)/(zb - z0), and its derivatives.
+static void legendre_piece(int k, double z, double z0, double zb, double& v, double& d1, double& d2) {
+  const double s = z - z0, c = 2.0 / (zb - z0), a = (2 * z - zb - z0) / (zb - z0);
+  double p, dp, ddp;
+  legendre(k, a, p, dp, ddp);
+  v = s * s * p;
+  d1 = 2 * s * p + s * s * dp * c;
+  d2 = 2 * p + 4 * s * dp * c + s * s * ddp * c * c;
+}
+
+void BeamBasis::raw(const Function& f, double z, double& v, double& d1, double& d2) const {
+  switch (f.kind) {
+    case Kind::Constant:
+      v = 1, d1 = 0, d2 = 0;
+      return;
+    case Kind::Linear:  // xi_2 = z, scaled to z / L
+      v = z, d1 = 1, d2 = 0;
+      return;
+    case Kind::Set59:  // (59): zero below l2
+      if (z <= l2_) {
+        v = d1 = d2 = 0;
+      } else {
+        legendre_piece(f.degree, z, l2_, L_, v, d1, d2);
+      }
+      return;
+    case Kind::Set60:  // (60): zero below h1, Legendre on (h1, l2), linear above l2
+    case Kind::Set61:  // (61): Legendre on (0, h1), linear above h1 (errata 3: with z - h1)
+    {
+      const double z0 = f.kind == Kind::Set60 ? h1_ : 0.0;
+      const double zb = f.kind == Kind::Set60 ? l2_ : h1_;
+      if (z <= z0) {
+        v = d1 = d2 = 0;
+      } else if (z < zb) {
+        legendre_piece(f.degree, z, z0, zb, v, d1, d2);
+      } else {
+        const double c = zb - z0;
+        const double pk1 = 1.0, dpk1 = 0.5 * f.degree * (f.degree + 1);  // P_k(1), P_k'(1)
+        v = c * c * pk1 + 2 * c * (pk1 + dpk1) * (z - zb);
+        d1 = 2 * c * (pk1 + dpk1);
+        d2 = 0;
+      }
+      return;
+    }
+  }
+}
+
+void BeamBasis::evaluate(int i, double z, double& v, double& d1, double& d2) const {
+  const auto& f = functions_[static_cast<std::size_t>(i)];
+  raw(f, z, v, d1, d2);
+  v *= f.scale, d1 *= f.scale, d2 *= f.scale;
+}
+
+void BeamBasis::evaluate_all(double z, Eigen::VectorXd& v, Eigen::VectorXd& d1, Eigen::VectorXd& d2) const {
+  const int q = size();
+  v.resize(q), d1.resize(q), d2.resize(q);
+  for (int i = 0; i < q; ++i) evaluate(i, z, v[i], d1[i], d2[i]);
+}
+
+double BeamBasis::deflection(const Eigen::VectorXd& b, double z) const {
+  double s = 0, v, d1, d2;
+  for (int i = 0; i < size(); ++i) {
+    evaluate(i, z, v, d1, d2);
+    s += b[i] * v;
+  }
+  return s;
+}
+
+double BeamBasis::slope(const Eigen::VectorXd& b, double z) const {
+  double s = 0, v, d1, d2;
+  for (int i = 0; i < size(); ++i) {
+    evaluate(i, z, v, d1, d2);
+    s += b[i] * d1;
+  }
+  return s;
+}
+
+std::string BeamBasis::label(int i) const {
+  const auto& f = functions_[static_cast<std::size_t>(i)];
+  switch (f.kind) {
+    case Kind::Constant:
+      return "1";
+    case Kind::Linear:
+      return "z";
+    case Kind::Set59:
+      return "xi59_" + std::to_string(f.degree);
+    case Kind::Set60:
+      return "xi60_" + std::to_string(f.degree);
+    case Kind::Set61:
+      return "xi61_" + std::to_string(f.degree);
+  }
+  return "?";
+}
+
+std::string BeamBasis::description() const {
+  std::ostringstream s;
+  s << "Q = " << size() << " basis functions of Faltinsen & Timokha (2016) eqs. (59)-(62): ";
+  for (int i = 0; i < size(); ++i) s << (i ? ", " : "") << label(i);
+  s << "; each scaled to max |xi| = 1 on [0, L], so the weights b_k are in m; xi59_k = (z-l2)^2 P_k(...) on "
+       "(l2, L), xi60_k on (h1, l2) continued linearly above l2, xi61_k on (0, h1) continued linearly above "
+       "h1.";
+  return s.str();
+}
+
+}  // namespace monotower

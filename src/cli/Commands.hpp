@@ -1,0 +1,20 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <vector>
+
+namespace monotower {
+
+struct CommandRunner {
+  CLI::App* command;
+  std::function<int()> run;
+};
+
+/// Each command file adds its subcommand here (EigenCommand.cpp, ...).
+void register_eigen(CLI::App& app, std::vector<CommandRunner>& runners);
+
+inline void register_commands(CLI::App& app, std::vector<CommandRunner>& runners) {
+  register_eigen(app, runners);
+}
+
+}  // namespace monotower

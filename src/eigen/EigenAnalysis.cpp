@@ -1,0 +1,177 @@
+#include "eigen/EigenAnalysis.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "eigen/SymmetricDefinite.hpp"
+#include "hydro/HydroFactory.hpp"
+#include "model/InputError.hpp"
+
+namespace monotower {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+EigenAnalysis::EigenAnalysis(const Model& model, AnalysisOptions options)
+    : model_(model),
+      options_(std::move(options)),
+      geometry_(model_),
+      basis_(model_),
+      sloshing_(geometry_, model_.has_liquid() ? model_.discretisation.sloshing_modes : 0),
+      structure_(assemble_structure(geometry_, basis_)) {
+  internal_ = make_internal(geometry_, basis_, sloshing_, options_.internal);
+  external_ = make_external(geometry_, basis_, options_.external);
+}
+
+Eigen::MatrixXd EigenAnalysis::mass_matrix(double omega) const {
+  Eigen::MatrixXd m = structure_.mass + internal_.added_mass;
+  if (model_.has_sea()) m += external_->added_mass(omega);
+  return m;
+}
+
+Mode EigenAnalysis::finish_mode(const Eigen::VectorXd& b, const Eigen::VectorXd& beta, double lambda,
+                                int iterations) const {
+  Mode m;
+  m.omega = std::sqrt(std::max(lambda, 0.0));
+  m.period = lambda > 0 ? 2 * kPi / m.omega : std::numeric_limits<double>::infinity();
+  m.iterations = iterations;
+  // Scale: max |W| = 1 m on a fine grid, W(L) >= 0.
+  const double L = model_.tower.length;
+  double wmax = 0, wsign = 1;
+  for (int i = 0; i <= 2000; ++i) {
+    const double w = basis_.deflection(b, L * i / 2000.0);
+    if (std::abs(w) > wmax) wmax = std::abs(w), wsign = w;
+  }
+  double scale = wmax > 0 ? 1.0 / wmax : 1.0;
+  const double tip = basis_.deflection(b, L);
+  if ((tip != 0 ? tip : wsign) < 0) scale = -scale;
+  m.weights = b * scale;
+  m.sloshing = beta * scale;
+  m.tip = basis_.deflection(m.weights, L);
+  m.base = basis_.deflection(m.weights, 0.0);
+  m.base_tilt = basis_.slope(m.weights, 0.0) * L;
+  m.kind = "structural";
+  return m;
+}
+
+std::vector<Mode> EigenAnalysis::structural_modes(int count) const {
+  const int q = basis_.size();
+  count = std::min(count, q);
+  std::vector<Mode> modes;
+  // Start every mode from the matrices at the first mode's strip estimate; then iterate mode k on its
+  // own sigma^2 (eq. 57 is nonlinear in sigma^2 through the external added mass).
+  const bool dependent = model_.has_sea() && external_->level() != "strip";
+  EigenPairs first = solve_symmetric_definite(structure_.stiffness, mass_matrix(1.0));
+  for (int k = 0; k < count; ++k) {
+    double lam = first.values[k];
+    Eigen::VectorXd b = first.vectors.col(k);
+    int it = 0;
+    if (dependent) {
+      double period = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
+      for (it = 1; it <= options_.max_iterations; ++it) {
+        EigenPairs p =
+            solve_symmetric_definite(structure_.stiffness, mass_matrix(std::sqrt(std::max(lam, 1e-12))));
+        lam = p.values[k];
+        b = p.vectors.col(k);
+        const double next = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
+        if (std::abs(next - period) <= options_.tolerance * next) break;
+        period = next;
+      }
+      if (it > options_.max_iterations)
+        throw NumericalError("structural mode " + std::to_string(k + 1) +
+                             ": the sigma^2 iteration of (57) did not "
+                             "converge in " +
+                             std::to_string(options_.max_iterations) + " iterations");
+    }
+    modes.push_back(finish_mode(b, Eigen::VectorXd(), lam, it));
+  }
+  return modes;
+}
+
+std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
+  const int q = basis_.size(), qs = sloshing_.count();
+  if (qs == 0) return structural_modes(count);
+  const int n = q + qs;
+  count = std::min(count, n);
+  auto assemble = [&](double omega, Eigen::MatrixXd& A, Eigen::MatrixXd& B) {
+    // eq. (58): [M_A 0; 0 E_A] - sigma^2 [M_B D^T; D E_B]
+    A = Eigen::MatrixXd::Zero(n, n);
+    B = Eigen::MatrixXd::Zero(n, n);
+    A.topLeftCorner(q, q) = structure_.stiffness;
+    A.bottomRightCorner(qs, qs) = sloshing_.stiffness_diagonal().asDiagonal();
+    B.topLeftCorner(q, q) = mass_matrix(omega);
+    B.bottomLeftCorner(qs, q) = internal_.coupling;
+    B.topRightCorner(q, qs) = internal_.coupling.transpose();
+    B.bottomRightCorner(qs, qs) = sloshing_.mass_diagonal().asDiagonal();
+  };
+  const bool dependent = model_.has_sea() && external_->level() != "strip";
+  Eigen::MatrixXd A, B;
+  assemble(1.0, A, B);
+  EigenPairs first = solve_symmetric_definite(A, B);
+  std::vector<Mode> modes;
+  for (int k = 0; k < count; ++k) {
+    double lam = first.values[k];
+    Eigen::VectorXd x = first.vectors.col(k);
+    int it = 0;
+    if (dependent) {
+      double period = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
+      for (it = 1; it <= options_.max_iterations; ++it) {
+        assemble(std::sqrt(std::max(lam, 1e-12)), A, B);
+        EigenPairs p = solve_symmetric_definite(A, B);
+        lam = p.values[k];
+        x = p.vectors.col(k);
+        const double next = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
+        if (std::abs(next - period) <= options_.tolerance * next) break;
+        period = next;
+      }
+      if (it > options_.max_iterations)
+        throw NumericalError("coupled mode " + std::to_string(k + 1) +
+                             ": the sigma^2 iteration of (58) did not "
+                             "converge in " +
+                             std::to_string(options_.max_iterations) + " iterations");
+    }
+    assemble(std::sqrt(std::max(lam, 1e-12)), A, B);
+    Mode m = finish_mode(x.head(q), x.tail(qs), lam, it);
+    // Kinetic-energy share of the sloshing block: x^T B x split into structure, sloshing and coupling;
+    // the coupling term is shared equally (README: classification rule).
+    const Eigen::VectorXd b = x.head(q), beta = x.tail(qs);
+    const double es = b.dot(B.topLeftCorner(q, q) * b), el = beta.dot(B.bottomRightCorner(qs, qs) * beta);
+    const double ec = 2 * beta.dot(B.bottomLeftCorner(qs, q) * b);
+    const double total = es + el + ec;
+    m.sloshing_energy_share = total != 0 ? (el + 0.5 * ec) / total : 0;
+    m.kind = m.sloshing_energy_share >= 0.9 ? "sloshing"
+                                            : (m.sloshing_energy_share <= 0.1 ? "structural" : "mixed");
+    modes.push_back(m);
+  }
+  return modes;
+}
+
+double EigenAnalysis::heave_stiffness() const {
+  if (structure_.soil.rigid) return std::numeric_limits<double>::infinity();
+  double k = structure_.soil.vertical;
+  if (model_.has_sea()) {
+    // Errata 12: lifting the bottom-standing tower lowers the pressure on its upward-facing area
+    // pi (r2^2 - r3^2), a destabilising force; "paper" keeps the printed restoring sign of (16).
+    const double r2 = geometry_.r2(), r3 = geometry_.r3();
+    const double hs =
+        kPi * model_.environment.water_density * model_.environment.gravity * (r2 * r2 - r3 * r3);
+    k += model_.physics.heave_hydrostatic == "paper" ? hs : -hs;
+  }
+  return k;
+}
+
+double EigenAnalysis::heave_dry_period() const {
+  if (structure_.soil.rigid) return std::numeric_limits<double>::quiet_NaN();
+  const double mass = model_.top_body.mass + geometry_.beam_mass() + geometry_.liquid_mass();
+  return 2 * kPi / std::sqrt(heave_stiffness() / mass);  // eq. (40), left side
+}
+
+std::vector<double> EigenAnalysis::deflection(const Eigen::VectorXd& weights,
+                                              const std::vector<double>& z) const {
+  std::vector<double> w;
+  w.reserve(z.size());
+  for (double s : z) w.push_back(basis_.deflection(weights, s));
+  return w;
+}
+
+}  // namespace monotower

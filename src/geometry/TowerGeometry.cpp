@@ -1,0 +1,190 @@
+#include "geometry/TowerGeometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "basis/Quadrature.hpp"
+#include "model/InputError.hpp"
+
+namespace monotower {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Linear pieces of one radius column between consecutive distinct profile z.
+PiecewiseQuadratic linear_spline(const std::vector<ProfilePoint>& prof, bool outer) {
+  PiecewiseQuadratic f;
+  for (std::size_t i = 1; i < prof.size(); ++i) {
+    const auto &a = prof[i - 1], &b = prof[i];
+    if (b.z == a.z) continue;  // a jump
+    const double ra = outer ? a.outer_radius : a.inner_radius;
+    const double rb = outer ? b.outer_radius : b.inner_radius;
+    f.pieces().push_back({a.z, b.z, ra, (rb - ra) / (b.z - a.z), 0.0});
+  }
+  return f;
+}
+
+// C1 smoothing at the interior kinks (Appendix C): on [zk - eps, zk + eps] the two lines are
+// replaced by the Hermite cubic matching value and slope at both ends (for two lines meeting at the
+// midpoint it reduces to a parabola). Kinks at h1 and l2 (where the basis has curvature jumps) and
+// at jumps are left alone.
+void smooth(PiecewiseQuadratic& f, double eps, double h1, double l2, const std::string& label) {
+  if (eps <= 0) return;
+  auto& p = f.pieces();
+  std::vector<PiecewiseQuadratic::Piece> out;
+  for (std::size_t i = 0; i < p.size(); ++i) out.push_back(p[i]);
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    auto& a = out[i - 1];
+    auto& b = out[i];
+    const double zk = b.za;
+    if (a.zb != zk || a.c2 != 0 || b.c2 != 0) continue;
+    if (zk == h1 || zk == l2) continue;
+    const double ra = a.c0 + a.c1 * (zk - a.za), rb = b.c0;
+    if (std::abs(ra - rb) > 1e-12 * (1 + std::abs(ra))) continue;  // a jump, not a kink
+    if (std::abs(a.c1 - b.c1) < 1e-14) continue;                   // no kink
+    if (eps >= zk - a.za || eps >= b.zb - zk)
+      throw InputError(label, "tower.smoothing", std::to_string(eps),
+                       "the smoothing interval around the kink at z = " + std::to_string(zk) +
+                           " must fit inside its neighbouring linear pieces");
+    const double z0 = zk - eps, z1 = zk + eps;
+    const double v0 = a.c0 + a.c1 * (z0 - a.za), s0 = a.c1;
+    const double v1 = b.c0 + b.c1 * (z1 - b.za), s1 = b.c1;
+    // Hermite on [z0, z1] with these end values/slopes; for lines meeting at the middle c3 = 0.
+    const double hh = z1 - z0;
+    const double c2 = (3 * (v1 - v0) / hh - 2 * s0 - s1) / hh;
+    PiecewiseQuadratic::Piece mid{z0, z1, v0, s0, c2};
+    PiecewiseQuadratic::Piece left{a.za, z0, a.c0, a.c1, 0};
+    PiecewiseQuadratic::Piece right{z1, b.zb, v1, s1, 0};
+    out[i - 1] = left;
+    out[i] = right;
+    out.insert(out.begin() + static_cast<long>(i), mid);
+    ++i;
+  }
+  p = out;
+}
+}  // namespace
+
+const PiecewiseQuadratic::Piece& PiecewiseQuadratic::piece(double z, Side side) const {
+  // First piece with zb > z (Above) or zb >= z (Below); clamp at the ends.
+  for (const auto& p : pieces_) {
+    if (side == Side::Above ? (z < p.zb) : (z <= p.zb)) {
+      if (z >= p.za || &p == &pieces_.front()) return p;
+    }
+  }
+  return pieces_.back();
+}
+
+double PiecewiseQuadratic::value(double z, Side side) const {
+  const auto& p = piece(z, side);
+  const double s = z - p.za;
+  return p.c0 + s * (p.c1 + s * p.c2);
+}
+
+double PiecewiseQuadratic::slope(double z, Side side) const {
+  const auto& p = piece(z, side);
+  return p.c1 + 2 * p.c2 * (z - p.za);
+}
+
+TowerGeometry::TowerGeometry(const Model& model) : model_(model) {
+  const auto& t = model.tower;
+  re_ = linear_spline(t.profile, true);
+  ri_ = linear_spline(t.profile, false);
+  smooth(re_, t.smoothing, t.shaft_bottom, t.caisson_height, model.source_file);
+  smooth(ri_, t.smoothing, t.shaft_bottom, t.caisson_height, model.source_file);
+
+  for (const auto* f : {&re_, &ri_})
+    for (const auto& p : f->pieces()) {
+      breaks_.push_back(p.za);
+      breaks_.push_back(p.zb);
+    }
+  for (const auto& s : t.segments) {
+    breaks_.push_back(s.z_from);
+    breaks_.push_back(s.z_to);
+  }
+  breaks_.push_back(t.shaft_bottom);
+  breaks_.push_back(t.caisson_height);
+  if (model.has_sea()) breaks_.push_back(model.environment.sea_depth);
+  breaks_.push_back(t.inner_liquid_level);
+  std::sort(breaks_.begin(), breaks_.end());
+  breaks_.erase(
+      std::unique(breaks_.begin(), breaks_.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+      breaks_.end());
+
+  const auto& d = model.discretisation;
+  auto q = composite_gauss(0.0, t.length, breaks_, d.quadrature_points, d.quadrature_max_piece);
+  beam_mass_ = q.integrate([&](double z) { return density(z) * beam_area(z); });
+  if (model.has_liquid()) {
+    auto ql = composite_gauss(t.shaft_bottom, t.inner_liquid_level, breaks_, d.quadrature_points,
+                              d.quadrature_max_piece);
+    liquid_mass_ = t.liquid_density * ql.integrate([&](double z) { return inner_area(z); });
+  }
+}
+
+double TowerGeometry::density(double z) const {
+  for (const auto& s : model_.tower.segments)
+    if (z < s.z_to) return s.density;
+  return model_.tower.segments.back().density;
+}
+
+double TowerGeometry::youngs_modulus(double z) const {
+  for (const auto& s : model_.tower.segments)
+    if (z < s.z_to) return s.youngs_modulus;
+  return model_.tower.segments.back().youngs_modulus;
+}
+
+double TowerGeometry::beam_area(double z) const {
+  const double re = outer_radius(z), ri = inner_radius(z);
+  return kPi * (re * re - ri * ri);
+}
+double TowerGeometry::second_moment(double z) const {
+  const double re = outer_radius(z), ri = inner_radius(z);
+  return 0.25 * kPi * (re * re * re * re - ri * ri * ri * ri);
+}
+double TowerGeometry::inner_area(double z) const {
+  const double ri = inner_radius(z);
+  return kPi * ri * ri;
+}
+double TowerGeometry::outer_area(double z) const {
+  const double re = outer_radius(z);
+  return kPi * re * re;
+}
+
+// Effective axial compression at z (errata 2): the weight of everything above z (structure, top
+// body, contained liquid) minus the buoyancy of the sea water displaced above z. By Archimedes on
+// the part above a cut this equals the true wall force plus p_i S_i - p_e S_e, the quantity that
+// governs the P-delta stiffness of a fluid-filled submerged column (effective tension).
+double TowerGeometry::weight_above(double z) const {
+  const auto& m = model_;
+  const auto& t = m.tower;
+  const double g = m.environment.gravity;
+  const auto& d = m.discretisation;
+  auto q = composite_gauss(z, t.length, breaks_, d.quadrature_points, d.quadrature_max_piece);
+  double n = m.top_body.mass * g + g * q.integrate([&](double s) { return density(s) * beam_area(s); });
+  if (m.has_liquid() && z < t.inner_liquid_level) {
+    const double a = std::max(z, t.shaft_bottom);
+    auto ql = composite_gauss(a, t.inner_liquid_level, breaks_, d.quadrature_points, d.quadrature_max_piece);
+    n += g * t.liquid_density * ql.integrate([&](double s) { return inner_area(s); });
+  }
+  if (m.has_sea() && z < m.environment.sea_depth) {
+    auto qe =
+        composite_gauss(z, m.environment.sea_depth, breaks_, d.quadrature_points, d.quadrature_max_piece);
+    n -= g * m.environment.water_density * qe.integrate([&](double s) { return outer_area(s); });
+  }
+  return n;
+}
+
+double TowerGeometry::axial_force(double z) const {
+  const auto& m = model_;
+  if (m.physics.axial_force == "weight-above") return weight_above(z);
+  // Eqs. (21)-(23) as printed: local section times the height above.
+  const auto& t = m.tower;
+  const double g = m.environment.gravity;
+  double n = m.top_body.mass * g + density(z) * beam_area(z) * g * (t.length - z);  // (21)
+  if (m.has_liquid() && z >= t.shaft_bottom && z <= t.inner_liquid_level)
+    n += t.liquid_density * inner_area(z) * g * (t.inner_liquid_level - z);  // (22)
+  if (m.has_sea() && z <= m.environment.sea_depth)
+    n -= m.environment.water_density * outer_area(z) * g * (m.environment.sea_depth - z);  // (23)
+  return n;
+}
+
+}  // namespace monotower

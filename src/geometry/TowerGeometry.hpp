@@ -1,0 +1,74 @@
+#pragma once
+// Geometry stage: Model -> R_e(z), R_i(z) (linear spline with C1 smoothing at interior kinks,
+// Appendix C), rho_b(z), E(z), the section properties S_b, I, S_i, S_e (section 2.1) and the
+// effective axial force N(z) of eqs. (20)-(23). Pure functions of z; no basis, no hydrodynamics.
+#include <vector>
+
+#include "model/Model.hpp"
+
+namespace monotower {
+
+/// Which one-sided limit to take at a jump (R_e at l2, R_i at h1).
+enum class Side { Below, Above };
+
+/// A piecewise quadratic c0 + c1 (z - za) + c2 (z - za)^2 on consecutive pieces [za, zb].
+class PiecewiseQuadratic {
+ public:
+  struct Piece {
+    double za, zb, c0, c1, c2;
+  };
+  double value(double z, Side side = Side::Above) const;
+  double slope(double z, Side side = Side::Above) const;
+  const std::vector<Piece>& pieces() const { return pieces_; }
+  std::vector<Piece>& pieces() { return pieces_; }
+
+ private:
+  const Piece& piece(double z, Side side) const;
+  std::vector<Piece> pieces_;
+};
+
+class TowerGeometry {
+ public:
+  /// Throws InputError (naming tower.smoothing) when a smoothing interval overlaps a neighbour.
+  explicit TowerGeometry(const Model& model);
+
+  double outer_radius(double z, Side side = Side::Above) const { return re_.value(z, side); }  // R_e
+  double inner_radius(double z, Side side = Side::Above) const { return ri_.value(z, side); }  // R_i
+  double outer_slope(double z, Side side = Side::Above) const { return re_.slope(z, side); }   // R_e'
+  double inner_slope(double z, Side side = Side::Above) const { return ri_.slope(z, side); }   // R_i'
+  double density(double z) const;         // rho_b, kg/m^3 (segment above at a boundary)
+  double youngs_modulus(double z) const;  // E, N/m^2
+  double beam_area(double z) const;       // S_b = pi (R_e^2 - R_i^2)
+  double second_moment(double z) const;   // I = pi/4 (R_e^4 - R_i^4)
+  double inner_area(double z) const;      // S_i = pi R_i^2 (the shaft)
+  double outer_area(double z) const;      // S_e = pi R_e^2
+
+  /// Effective axial compression N(z) = N_b + N_i + N_e, eqs. (20)-(23), with the variant of
+  /// model.physics.axial_force ("weight-above" integrates what lies above z; "local-section" is (21)-(23)).
+  double axial_force(double z) const;
+
+  /// Every z in [0, L] where a property or its slope is not smooth (profile points, smoothing
+  /// interval ends, segment ends, h1, l2, d, h1+h), sorted and unique.
+  const std::vector<double>& breakpoints() const { return breaks_; }
+
+  /// Named radii of the paper: r1 = R_e(l2+), r2 = R_e(l2-) = R_e(0), r3 = R_e(d), R0 = R_i(h1+),
+  /// r0 = R_i(h1 + h).
+  double r1() const { return outer_radius(model_.tower.caisson_height, Side::Above); }
+  double r2() const { return outer_radius(model_.tower.caisson_height, Side::Below); }
+  double r3() const { return outer_radius(model_.environment.sea_depth); }
+  double R0() const { return inner_radius(model_.tower.shaft_bottom, Side::Above); }
+  double r0() const { return inner_radius(model_.tower.inner_liquid_level, Side::Below); }
+
+  double beam_mass() const { return beam_mass_; }      // M_b, kg
+  double liquid_mass() const { return liquid_mass_; }  // M_l, kg
+  const Model& model() const { return model_; }
+
+ private:
+  double weight_above(double z) const;  // the "weight-above" N(z)
+  const Model& model_;
+  PiecewiseQuadratic re_, ri_;
+  std::vector<double> breaks_;
+  double beam_mass_ = 0.0, liquid_mass_ = 0.0;
+};
+
+}  // namespace monotower

@@ -1,0 +1,90 @@
+#pragma once
+// The structure described by one model file (models/*.toml), every quantity SI.
+// Symbols follow Faltinsen & Timokha (2016): L, l2, h1, h, d, r4, M_p, z_Cp, I_p11.
+#include <string>
+#include <vector>
+
+namespace monotower {
+
+struct Environment {
+  double gravity = 9.81;        // g, m/s^2
+  double sea_depth = 0.0;       // d, m (0: no sea water)
+  double water_density = 1025;  // rho_w, kg/m^3
+};
+
+/// One row of the piecewise-linear profile; a repeated z marks a jump (second row holds the values above).
+struct ProfilePoint {
+  double z = 0.0;
+  double outer_radius = 0.0;  // R_e, m
+  double inner_radius = 0.0;  // R_i, m
+};
+
+struct Segment {
+  double z_from = 0.0, z_to = 0.0;  // m
+  double density = 0.0;             // rho_b, kg/m^3
+  double youngs_modulus = 0.0;      // E, N/m^2
+};
+
+struct Tower {
+  double length = 0.0;              // L, m
+  double caisson_height = 0.0;      // l2, m
+  double shaft_bottom = 0.0;        // h1, m
+  double inner_liquid_level = 0.0;  // h1 + h, m (== shaft_bottom: empty shaft)
+  double liquid_density = 1025;     // rho_l, kg/m^3
+  double smoothing = 0.0;           // epsilon of the C1 smoothing at interior kinks, m (Appendix C)
+  std::vector<ProfilePoint> profile;
+  std::vector<Segment> segments;
+  double liquid_depth() const { return inner_liquid_level - shaft_bottom; }  // h
+};
+
+struct Soil {
+  bool rigid = false;
+  double shear_modulus = 0.0;      // G_s, N/m^2
+  double poisson_ratio = 0.0;      // nu_s
+  double foundation_radius = 0.0;  // r4, m
+};
+
+struct TopBody {
+  double mass = 0.0;               // M_p, kg
+  double centre_of_gravity = 0.0;  // z_Cp above the tower top, m
+  double inertia = 0.0;            // I_p11 about the tower-top point (eq. 4), kg m^2
+};
+
+struct Discretisation {
+  int beam_functions[3] = {14, 4, 3};  // n1, n2, n3: sets (59), (60), (61)
+  int internal_trefftz = 40;           // q1
+  int external_trefftz = 40;           // q2
+  int heave_trefftz = 30;              // q3
+  int sloshing_modes = 5;              // Q_s
+  int quadrature_points = 16;          // Gauss points per piece (pieces at most quadrature_max_piece m)
+  double quadrature_max_piece = 10.0;  // m
+};
+
+/// Decisions on the paper's formulas (paper-errata.md); README explains each.
+struct Physics {
+  /// N(z): "weight-above" integrates what lies above z (effective axial force, errata 2);
+  /// "local-section" is the paper's (21)-(23), S(z)(L - z).
+  std::string axial_force = "weight-above";
+  /// "compression-softens": m_A gets -N xi' zeta' (errata 1, from delta A2 moved to the left);
+  /// "paper": +N as printed in (43)/(56a).
+  std::string axial_sign = "compression-softens";
+  /// Quasi-static heave force (16): "destabilising" (corrected sign, errata 12) or "paper".
+  std::string heave_hydrostatic = "destabilising";
+};
+
+struct Model {
+  std::string name;
+  std::string source_file;  // path as given
+  std::string source_text;  // the full TOML after overrides
+  Environment environment;
+  Tower tower;
+  Soil soil;
+  TopBody top_body;
+  Discretisation discretisation;
+  Physics physics;
+
+  bool has_sea() const { return environment.sea_depth > 0.0; }
+  bool has_liquid() const { return tower.inner_liquid_level > tower.shaft_bottom; }
+};
+
+}  // namespace monotower

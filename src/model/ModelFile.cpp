@@ -1,0 +1,302 @@
+// Model file stage: parse (toml++), apply --set overrides, then check every key against its rule.
+#include "model/ModelFile.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "model/InputError.hpp"
+#include "model/TomlAccess.hpp"
+
+namespace monotower {
+namespace {
+
+// Every key a model file may hold; "[]" stands for an index into an array of tables.
+const std::set<std::string>& model_schema() {
+  static const std::set<std::string> keys = {
+      "name",
+      "environment",
+      "environment.gravity",
+      "environment.sea_depth",
+      "environment.water_density",
+      "tower",
+      "tower.length",
+      "tower.caisson_height",
+      "tower.shaft_bottom",
+      "tower.inner_liquid_level",
+      "tower.liquid_density",
+      "tower.smoothing",
+      "tower.profile",
+      "tower.segment",
+      "tower.segment[]",
+      "tower.segment[].z_from",
+      "tower.segment[].z_to",
+      "tower.segment[].density",
+      "tower.segment[].youngs_modulus",
+      "soil",
+      "soil.rigid",
+      "soil.shear_modulus",
+      "soil.poisson_ratio",
+      "soil.foundation_radius",
+      "top_body",
+      "top_body.mass",
+      "top_body.centre_of_gravity",
+      "top_body.inertia",
+      "top_body.radius_of_gyration",
+      "discretisation",
+      "discretisation.beam_functions",
+      "discretisation.internal_trefftz",
+      "discretisation.external_trefftz",
+      "discretisation.heave_trefftz",
+      "discretisation.sloshing_modes",
+      "discretisation.quadrature_points",
+      "discretisation.quadrature_max_piece",
+      "physics",
+      "physics.axial_force",
+      "physics.axial_sign",
+      "physics.heave_hydrostatic",
+  };
+  return keys;
+}
+
+std::string fmt_num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Override parse_override(const std::string& argument) {
+  auto eq = argument.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", argument, "", "expected key=value, e.g. soil.shear_modulus=2.456e8");
+  return {argument.substr(0, eq), argument.substr(eq + 1)};
+}
+
+Model load_model(const std::string& path, const std::vector<Override>& overrides,
+                 std::vector<std::string>* warnings) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "(file)", path, "cannot be read: give an existing model file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_model_text(buffer.str(), path, overrides, warnings);
+}
+
+Model load_model_text(const std::string& text, const std::string& label,
+                      const std::vector<Override>& overrides, std::vector<std::string>* warnings) {
+  toml::table root = parse_toml_text(text, label);
+  for (const auto& o : overrides) apply_override(root, o.key, o.value, model_schema(), label);
+  check_known_keys(root, model_schema(), label);
+
+  TomlReader r(root, label);
+  Model m;
+  m.source_file = label;
+  {
+    std::ostringstream s;
+    s << root;
+    m.source_text = s.str();
+  }
+  m.name = r.string("name");
+
+  // [environment]
+  auto& env = m.environment;
+  env.gravity = r.number("environment.gravity", Rule::NonNegative);
+  env.sea_depth = r.number("environment.sea_depth", Rule::NonNegative);
+  env.water_density = r.number_or("environment.water_density", 1025.0, Rule::Positive);
+
+  // [tower]
+  auto& t = m.tower;
+  t.length = r.number("tower.length", Rule::Positive);
+  t.caisson_height = r.number("tower.caisson_height", Rule::Positive);
+  t.shaft_bottom = r.number("tower.shaft_bottom", Rule::Positive);
+  t.inner_liquid_level = r.number("tower.inner_liquid_level", Rule::Positive);
+  t.liquid_density = r.number_or("tower.liquid_density", 1025.0, Rule::Positive);
+  t.smoothing = r.number_or("tower.smoothing", 0.0, Rule::NonNegative);
+  const double L = t.length, l2 = t.caisson_height, h1 = t.shaft_bottom;
+  if (!(l2 < L))
+    throw InputError(label, "tower.caisson_height", fmt_num(l2),
+                     "must lie below the tower top tower.length = " + fmt_num(L));
+  if (!(h1 < l2))
+    throw InputError(label, "tower.shaft_bottom", fmt_num(h1),
+                     "must lie below tower.caisson_height = " + fmt_num(l2) +
+                         " (0 < h1 < l2: the shaft continues into the caisson)");
+  if (t.inner_liquid_level < h1 || t.inner_liquid_level >= L)
+    throw InputError(label, "tower.inner_liquid_level", fmt_num(t.inner_liquid_level),
+                     "the inner free surface must lie in [shaft_bottom, length) = [" + fmt_num(h1) + ", " +
+                         fmt_num(L) + ")");
+
+  // tower.profile = [[z, R_e, R_i], ...]
+  const toml::array* prof = r.array("tower.profile");
+  for (std::size_t i = 0; i < prof->size(); ++i) {
+    const std::string key = "tower.profile[" + std::to_string(i) + "]";
+    const toml::array* row = (*prof)[i].as_array();
+    if (!row || row->size() != 3)
+      throw InputError(label, key, r.show((*prof)[i]),
+                       "each row must be [z, outer_radius, inner_radius] in m");
+    ProfilePoint p;
+    double* slots[3] = {&p.z, &p.outer_radius, &p.inner_radius};
+    for (int k = 0; k < 3; ++k) {
+      auto v = (*row)[k].value<double>();
+      if (!v) throw InputError(label, key, r.show((*prof)[i]), "each entry must be a number (m)");
+      *slots[k] = *v;
+    }
+    if (p.outer_radius <= 0)
+      throw InputError(label, key + ".outer_radius", fmt_num(p.outer_radius), "must be > 0 m");
+    if (p.inner_radius < 0)
+      throw InputError(label, key + ".inner_radius", fmt_num(p.inner_radius), "must be >= 0 m");
+    if (!(p.inner_radius < p.outer_radius))
+      throw InputError(label, key + ".inner_radius", fmt_num(p.inner_radius),
+                       "must be below the outer radius " + fmt_num(p.outer_radius));
+    t.profile.push_back(p);
+  }
+  if (t.profile.size() < 2)
+    throw InputError(label, "tower.profile", std::to_string(t.profile.size()) + " rows",
+                     "needs at least two rows, from z = 0 to z = length");
+  if (t.profile.front().z != 0.0)
+    throw InputError(label, "tower.profile[0].z", fmt_num(t.profile.front().z), "must be 0 (the seabed)");
+  if (std::abs(t.profile.back().z - L) > 1e-9 * L)
+    throw InputError(label, "tower.profile[" + std::to_string(t.profile.size() - 1) + "].z",
+                     fmt_num(t.profile.back().z), "must equal tower.length = " + fmt_num(L));
+  const bool empty_shaft = !(t.inner_liquid_level > h1);
+  for (std::size_t i = 1; i < t.profile.size(); ++i) {
+    const auto &a = t.profile[i - 1], &b = t.profile[i];
+    const std::string key = "tower.profile[" + std::to_string(i) + "].z";
+    if (b.z < a.z)
+      throw InputError(label, key, fmt_num(b.z), "z must not decrease (a repeated z marks a jump)");
+    if (b.z == a.z) {
+      if (i >= 2 && t.profile[i - 2].z == a.z)
+        throw InputError(label, key, fmt_num(b.z), "a z may appear at most twice (one jump)");
+      const bool jump_e = a.outer_radius != b.outer_radius, jump_i = a.inner_radius != b.inner_radius;
+      if (jump_e && b.z != l2)
+        throw InputError(label, key, fmt_num(b.z),
+                         "R_e may jump only at tower.caisson_height = " + fmt_num(l2));
+      if (jump_i && b.z != h1)
+        throw InputError(label, key, fmt_num(b.z),
+                         "R_i may jump only at tower.shaft_bottom = " + fmt_num(h1));
+    }
+  }
+  for (std::size_t i = 0; i < t.profile.size(); ++i) {
+    const auto& p = t.profile[i];
+    const bool below = p.z < h1 || (p.z == h1 && (i + 1 < t.profile.size() && t.profile[i + 1].z == h1));
+    if (!empty_shaft && below && p.inner_radius != 0.0)
+      throw InputError(label, "tower.profile[" + std::to_string(i) + "].inner_radius",
+                       fmt_num(p.inner_radius),
+                       "must be 0 below tower.shaft_bottom (the shaft holds liquid)");
+  }
+
+  // [[tower.segment]]: rho_b(z), E(z) piecewise, covering 0..L without gaps.
+  const toml::array* segs = r.array("tower.segment");
+  double covered = 0.0;
+  for (std::size_t i = 0; i < segs->size(); ++i) {
+    const std::string base = "tower.segment[" + std::to_string(i) + "]";
+    Segment s;
+    s.z_from = r.number(base + ".z_from", Rule::NonNegative);
+    s.z_to = r.number(base + ".z_to", Rule::Positive);
+    s.density = r.number(base + ".density", Rule::Positive);
+    s.youngs_modulus = r.number(base + ".youngs_modulus", Rule::Positive);
+    if (std::abs(s.z_from - covered) > 1e-9 * L)
+      throw InputError(label, base + ".z_from", fmt_num(s.z_from),
+                       "segments must be contiguous and ascending: expected " + fmt_num(covered));
+    if (!(s.z_to > s.z_from))
+      throw InputError(label, base + ".z_to", fmt_num(s.z_to), "must exceed z_from = " + fmt_num(s.z_from));
+    covered = s.z_to;
+    t.segments.push_back(s);
+  }
+  if (t.segments.empty() || std::abs(covered - L) > 1e-9 * L)
+    throw InputError(label, "tower.segment", "up to z = " + fmt_num(covered),
+                     "segments must cover 0 <= z <= length = " + fmt_num(L));
+
+  // environment vs tower
+  if (env.sea_depth > 0.0 && env.sea_depth < l2)
+    throw InputError(
+        label, "environment.sea_depth", fmt_num(env.sea_depth),
+        "a sea shallower than the caisson top (d < l2 = " + fmt_num(l2) + ") is outside the model");
+  if (env.sea_depth >= L)
+    throw InputError(label, "environment.sea_depth", fmt_num(env.sea_depth),
+                     "the tower top must stand above the sea surface (d < length = " + fmt_num(L) + ")");
+  if (env.gravity == 0.0 && (env.sea_depth > 0.0 || !empty_shaft))
+    throw InputError(label, "environment.gravity", "0",
+                     "gravity 0 is allowed only with neither sea water nor contained liquid");
+
+  // [soil]
+  auto& soil = m.soil;
+  soil.rigid = r.boolean_or("soil.rigid", false);
+  if (!soil.rigid) {
+    soil.shear_modulus = r.number("soil.shear_modulus", Rule::Positive);
+    soil.poisson_ratio = r.number("soil.poisson_ratio", Rule::NonNegative);
+    if (soil.poisson_ratio >= 0.5)
+      throw InputError(label, "soil.poisson_ratio", fmt_num(soil.poisson_ratio), "must lie in [0, 0.5)");
+    soil.foundation_radius = r.number("soil.foundation_radius", Rule::Positive);
+  }
+
+  // [top_body]
+  auto& tb = m.top_body;
+  tb.mass = r.number_or("top_body.mass", 0.0, Rule::NonNegative);
+  tb.centre_of_gravity = r.number_or("top_body.centre_of_gravity", 0.0, Rule::Finite);
+  const bool has_inertia = r.has("top_body.inertia"), has_rg = r.has("top_body.radius_of_gyration");
+  if (has_inertia && has_rg)
+    throw InputError(label, "top_body.radius_of_gyration", r.show_key("top_body.radius_of_gyration"),
+                     "give either top_body.inertia or top_body.radius_of_gyration, not both");
+  if (has_rg) {
+    const double rg = r.number("top_body.radius_of_gyration", Rule::NonNegative);
+    tb.inertia = tb.mass * (rg * rg + tb.centre_of_gravity * tb.centre_of_gravity);  // Appendix C, Steiner
+  } else {
+    tb.inertia = r.number_or("top_body.inertia", 0.0, Rule::NonNegative);
+  }
+
+  // [discretisation]
+  auto& ds = m.discretisation;
+  if (r.has("discretisation.beam_functions")) {
+    const toml::array* bf = r.array("discretisation.beam_functions");
+    if (bf->size() != 3)
+      throw InputError(label, "discretisation.beam_functions", r.show_key("discretisation.beam_functions"),
+                       "must be [n1, n2, n3], three non-negative integers");
+    for (int k = 0; k < 3; ++k) {
+      auto v = (*bf)[k].value<int64_t>();
+      if (!v || *v < 0 || *v > 60)
+        throw InputError(label, "discretisation.beam_functions", r.show_key("discretisation.beam_functions"),
+                         "must be [n1, n2, n3], integers in 0..60");
+      ds.beam_functions[k] = static_cast<int>(*v);
+    }
+  }
+  ds.internal_trefftz = r.integer_or("discretisation.internal_trefftz", ds.internal_trefftz, 1, 200);
+  ds.external_trefftz = r.integer_or("discretisation.external_trefftz", ds.external_trefftz, 1, 200);
+  ds.heave_trefftz = r.integer_or("discretisation.heave_trefftz", ds.heave_trefftz, 1, 200);
+  ds.sloshing_modes = r.integer_or("discretisation.sloshing_modes", ds.sloshing_modes, 0, 50);
+  ds.quadrature_points = r.integer_or("discretisation.quadrature_points", ds.quadrature_points, 2, 64);
+  ds.quadrature_max_piece =
+      r.number_or("discretisation.quadrature_max_piece", ds.quadrature_max_piece, Rule::Positive);
+  if (ds.beam_functions[0] + ds.beam_functions[1] + ds.beam_functions[2] + (soil.rigid ? 0 : 2) == 0)
+    throw InputError(label, "discretisation.beam_functions", "[0, 0, 0]",
+                     "a clamped tower needs at least one beam function");
+
+  // [physics]
+  auto& ph = m.physics;
+  ph.axial_force = r.choice_or("physics.axial_force", ph.axial_force, {"weight-above", "local-section"});
+  ph.axial_sign = r.choice_or("physics.axial_sign", ph.axial_sign, {"compression-softens", "paper"});
+  ph.heave_hydrostatic =
+      r.choice_or("physics.heave_hydrostatic", ph.heave_hydrostatic, {"destabilising", "paper"});
+
+  // Warning: eq. (63) assumes an upright cylinder at the inner free surface.
+  if (!empty_shaft && warnings) {
+    const double zf = t.inner_liquid_level;
+    for (std::size_t i = 1; i < t.profile.size(); ++i) {
+      const auto &a = t.profile[i - 1], &b = t.profile[i];
+      if (a.z < zf + t.smoothing && b.z > zf - t.smoothing && b.z > a.z && a.inner_radius != b.inner_radius) {
+        warnings->push_back(label + ": tower.inner_liquid_level = " + fmt_num(zf) +
+                            ": R_i is not constant at the inner free surface; eq. (63) assumes an upright "
+                            "cylinder there");
+        break;
+      }
+    }
+  }
+  return m;
+}
+
+}  // namespace monotower

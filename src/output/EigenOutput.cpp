@@ -1,0 +1,157 @@
+#include "output/EigenOutput.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "output/Hdf5File.hpp"
+#include "output/Json.hpp"
+
+namespace monotower {
+
+EigenReport make_eigen_report(const EigenAnalysis& an, int modes) {
+  EigenReport r;
+  const auto& m = an.model();
+  r.name = m.name;
+  r.hydro_external = m.has_sea() ? an.external().level() : "none";
+  r.hydro_internal = an.internal().level;
+  r.structural = an.structural_modes(modes);
+  if (an.sloshing().count() > 0) r.coupled = an.coupled_modes(modes);
+  for (int k = 0; k < an.sloshing().count(); ++k) r.sloshing_periods.push_back(an.sloshing().period(k));
+  r.heave_dry_period = an.heave_dry_period();
+  r.heave_period = std::nan("");
+  r.heave_added_mass_ratio = std::nan("");
+  r.beam_mass = an.geometry().beam_mass();
+  r.liquid_mass = an.geometry().liquid_mass();
+  r.top_mass = m.top_body.mass;
+  r.top_inertia = m.top_body.inertia;
+  r.soil = an.structure().soil;
+  r.basis_size = an.basis().size();
+  return r;
+}
+
+static std::string describe(const Mode& md) {
+  return fmt::format("tip {:+.3f} m, base {:+.4f} m, base tilt x L {:+.4f} m", md.tip, md.base, md.base_tilt);
+}
+
+void print_eigen_table(std::ostream& os, const EigenReport& r) {
+  os << fmt::format("monotower eigen: {}   (external: {}, internal: {}; Q = {})\n", r.name, r.hydro_external,
+                    r.hydro_internal, r.basis_size);
+  os << "\nStructural eigenperiods (57), sloshing neglected; mode scaled to max|W| = 1 m\n";
+  os << fmt::format("  {:>4}  {:>12}  {}\n", "k", "T_k [s]", "shape");
+  for (std::size_t k = 0; k < r.structural.size(); ++k)
+    os << fmt::format("  {:>4}  {:>12.6f}  {}\n", k + 1, r.structural[k].period, describe(r.structural[k]));
+  if (!r.sloshing_periods.empty()) {
+    os << "\nNatural sloshing periods (63)\n";
+    for (std::size_t k = 0; k < r.sloshing_periods.size(); ++k)
+      os << fmt::format("  T_s{:<2} {:>12.6f} s\n", k + 1, r.sloshing_periods[k]);
+  }
+  if (!r.coupled.empty()) {
+    os << "\nCoupled structure-sloshing eigenperiods (58)\n";
+    os << fmt::format("  {:>4}  {:>12}  {:>10}  {:>9}  {}\n", "k", "T_ck [s]", "kind", "slosh E", "shape");
+    for (std::size_t k = 0; k < r.coupled.size(); ++k)
+      os << fmt::format("  {:>4}  {:>12.6f}  {:>10}  {:>8.1f}%  {}\n", k + 1, r.coupled[k].period,
+                        r.coupled[k].kind, 100 * r.coupled[k].sloshing_energy_share, describe(r.coupled[k]));
+  }
+  os << "\nHeave\n";
+  os << fmt::format("  dry heave period T0 (40)       {:>12.6f} s\n", r.heave_dry_period);
+  if (std::isfinite(r.heave_period))
+    os << fmt::format("  heave period T_c0 (40)         {:>12.6f} s   A33/M = {:.4f}\n", r.heave_period,
+                      r.heave_added_mass_ratio);
+  os << "\nMasses\n";
+  os << fmt::format("  beam M_b                       {:>14.6e} kg\n", r.beam_mass);
+  os << fmt::format("  contained liquid M_l           {:>14.6e} kg\n", r.liquid_mass);
+  os << fmt::format("  top body M_p                   {:>14.6e} kg   I_p11 = {:.6e} kg m^2\n", r.top_mass,
+                    r.top_inertia);
+  os << "\nSoil springs (3)\n";
+  if (r.soil.rigid) {
+    os << "  rigid (clamped base)\n";
+  } else {
+    os << fmt::format("  k2 (horizontal)                {:>14.6e} N/m\n", r.soil.horizontal);
+    os << fmt::format("  k3 (vertical)                  {:>14.6e} N/m\n", r.soil.vertical);
+    os << fmt::format("  k4 (rocking)                   {:>14.6e} N m/rad\n", r.soil.rocking);
+  }
+}
+
+std::string eigen_report_json(const EigenReport& r) {
+  std::vector<double> ts, tc, ratios;
+  std::vector<std::string> kinds, desc;
+  for (const auto& m : r.structural) ts.push_back(m.period), desc.push_back(describe(m));
+  for (const auto& m : r.coupled)
+    tc.push_back(m.period), kinds.push_back(m.kind), ratios.push_back(m.sloshing_energy_share);
+  JsonObject hydro;
+  hydro.add("external", r.hydro_external).add("internal", r.hydro_internal);
+  JsonObject soil;
+  soil.add("rigid", r.soil.rigid)
+      .add("k2", r.soil.horizontal)
+      .add("k3", r.soil.vertical)
+      .add("k4", r.soil.rocking);
+  JsonObject o;
+  o.add("name", r.name)
+      .add("hydro", hydro)
+      .add("structural_periods", ts)
+      .add("structural_descriptions", desc)
+      .add("sloshing_periods", r.sloshing_periods)
+      .add("coupled_periods", tc)
+      .add("coupled_kinds", kinds)
+      .add("coupled_sloshing_energy_share", ratios)
+      .add("heave_dry_period", r.heave_dry_period)
+      .add("heave_period", r.heave_period)
+      .add("heave_added_mass_ratio", r.heave_added_mass_ratio)
+      .add("beam_mass", r.beam_mass)
+      .add("liquid_mass", r.liquid_mass)
+      .add("top_mass", r.top_mass)
+      .add("top_inertia", r.top_inertia)
+      .add("soil", soil)
+      .add("basis_size", r.basis_size);
+  return o.str();
+}
+
+void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const EigenReport& r) {
+  const double L = an.model().tower.length;
+  std::vector<double> z;
+  for (double s = 0; s < L; s += 1.0) z.push_back(s);
+  z.push_back(L);
+  auto shapes = [&](const std::vector<Mode>& modes) {
+    Eigen::MatrixXd w(static_cast<Eigen::Index>(modes.size()), static_cast<Eigen::Index>(z.size()));
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      auto v = an.deflection(modes[k].weights, z);
+      // normalise int_0^L W^2 dz = 1 (trapezoid on the 1-m grid), as figure 6
+      double s = 0;
+      for (std::size_t i = 1; i < z.size(); ++i)
+        s += 0.5 * (z[i] - z[i - 1]) * (v[i] * v[i] + v[i - 1] * v[i - 1]);
+      const double c = s > 0 ? 1.0 / std::sqrt(s) : 1.0;
+      for (std::size_t i = 0; i < z.size(); ++i)
+        w(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = c * v[i];
+    }
+    return w;
+  };
+  Hdf5File f(path);
+  f.attribute("/", "model", an.model().source_text);
+  f.attribute("/", "software_version", std::string(MONOTOWER_VERSION));
+  f.attribute("/", "hydro_external", r.hydro_external);
+  f.attribute("/", "hydro_internal", r.hydro_internal);
+  f.write("/grid/z", z, "m", "vertical coordinate above the seabed");
+  std::vector<double> ts, tsl;
+  for (const auto& m : r.structural) ts.push_back(m.period);
+  f.write("/eigen/structural_periods", ts, "s", "structural eigenperiods T_k of (57)");
+  f.write("/eigen/structural_modes", shapes(r.structural), "m^-1/2",
+          "W(z) per mode (rows) on /grid/z, normalised int W^2 dz = 1");
+  f.write("/eigen/sloshing_periods", r.sloshing_periods, "s", "natural sloshing periods T_sk of (63)");
+  if (!r.coupled.empty()) {
+    std::vector<double> tc;
+    std::vector<std::string> kinds;
+    for (const auto& m : r.coupled) tc.push_back(m.period), kinds.push_back(m.kind);
+    f.write("/eigen/coupled_periods", tc, "s", "coupled structure-sloshing eigenperiods T_ck of (58)");
+    f.write_strings("/eigen/coupled_kinds", kinds,
+                    "structural | sloshing | mixed (README: classification rule)");
+    f.write("/eigen/coupled_modes", shapes(r.coupled), "m^-1/2",
+            "structural component W_c(z) per coupled mode on /grid/z, int W^2 dz = 1");
+  }
+  f.write("/eigen/heave_dry_period", std::vector<double>{r.heave_dry_period}, "s",
+          "dry heave period T0 of (40)");
+  f.write("/basis/size", std::vector<double>{double(r.basis_size)}, "1", an.basis().description());
+  f.commit();
+}
+
+}  // namespace monotower

@@ -1,0 +1,253 @@
+#include "output/Hdf5File.hpp"
+
+#include <H5Cpp.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "model/InputError.hpp"
+
+namespace monotower {
+namespace fs = std::filesystem;
+
+namespace {
+void put_string_attribute(H5::H5Object& obj, const std::string& key, const std::string& value) {
+  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  H5::DataSpace scalar(H5S_SCALAR);
+  if (obj.attrExists(key)) obj.removeAttr(key);
+  H5::Attribute a = obj.createAttribute(key, type, scalar);
+  const char* c = value.c_str();
+  a.write(type, &c);
+}
+void put_double_attribute(H5::H5Object& obj, const std::string& key, double value) {
+  H5::DataSpace scalar(H5S_SCALAR);
+  if (obj.attrExists(key)) obj.removeAttr(key);
+  H5::Attribute a = obj.createAttribute(key, H5::PredType::NATIVE_DOUBLE, scalar);
+  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+}  // namespace
+
+Hdf5File::Hdf5File(std::string path, Mode mode) : path_(std::move(path)) {
+  H5::Exception::dontPrint();
+  tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
+  try {
+    fs::path parent = fs::path(path_).parent_path();
+    if (!parent.empty()) fs::create_directories(parent);
+    if (mode == Mode::Amend) {
+      fs::copy_file(path_, tmp_, fs::copy_options::overwrite_existing);
+      file_ = std::make_unique<H5::H5File>(tmp_, H5F_ACC_RDWR);
+    } else {
+      file_ = std::make_unique<H5::H5File>(tmp_, H5F_ACC_TRUNC);
+    }
+  } catch (const H5::Exception& e) {
+    throw InputError(path_, "(output file)", tmp_, "cannot be created: " + e.getDetailMsg());
+  } catch (const fs::filesystem_error& e) {
+    throw InputError(path_, "(output file)", path_, std::string("cannot be written: ") + e.what());
+  }
+}
+
+Hdf5File::~Hdf5File() {
+  if (!committed_) {
+    file_.reset();
+    std::error_code ec;
+    fs::remove(tmp_, ec);
+  }
+}
+
+void Hdf5File::ensure_groups(const std::string& name) {
+  std::string cur;
+  std::stringstream ss(name);
+  std::string part;
+  std::vector<std::string> parts;
+  while (std::getline(ss, part, '/'))
+    if (!part.empty()) parts.push_back(part);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    cur += "/" + parts[i];
+    if (!file_->nameExists(cur)) file_->createGroup(cur);
+  }
+}
+
+void Hdf5File::write(const std::string& name, const std::vector<double>& data, const std::string& units,
+                     const std::string& description) {
+  ensure_groups(name);
+  if (file_->nameExists(name)) file_->unlink(name);
+  hsize_t dims[1] = {data.size()};
+  H5::DataSpace space(1, dims);
+  H5::DataSet ds = file_->createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  if (!data.empty()) ds.write(data.data(), H5::PredType::NATIVE_DOUBLE);
+  put_string_attribute(ds, "units", units);
+  if (!description.empty()) put_string_attribute(ds, "description", description);
+}
+
+void Hdf5File::write(const std::string& name, const Eigen::MatrixXd& data, const std::string& units,
+                     const std::string& description) {
+  ensure_groups(name);
+  if (file_->nameExists(name)) file_->unlink(name);
+  hsize_t dims[2] = {static_cast<hsize_t>(data.rows()), static_cast<hsize_t>(data.cols())};
+  H5::DataSpace space(2, dims);
+  H5::DataSet ds = file_->createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = data;
+  if (rm.size() > 0) ds.write(rm.data(), H5::PredType::NATIVE_DOUBLE);
+  put_string_attribute(ds, "units", units);
+  if (!description.empty()) put_string_attribute(ds, "description", description);
+}
+
+void Hdf5File::write(const std::string& name, const std::vector<Eigen::MatrixXd>& stack,
+                     const std::string& units, const std::string& description) {
+  ensure_groups(name);
+  if (file_->nameExists(name)) file_->unlink(name);
+  const hsize_t n = stack.size(), r = n ? stack[0].rows() : 0, c = n ? stack[0].cols() : 0;
+  hsize_t dims[3] = {n, r, c};
+  H5::DataSpace space(3, dims);
+  H5::DataSet ds = file_->createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  std::vector<double> flat;
+  flat.reserve(n * r * c);
+  for (const auto& m : stack)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      for (Eigen::Index j = 0; j < m.cols(); ++j) flat.push_back(m(i, j));
+  if (!flat.empty()) ds.write(flat.data(), H5::PredType::NATIVE_DOUBLE);
+  put_string_attribute(ds, "units", units);
+  if (!description.empty()) put_string_attribute(ds, "description", description);
+}
+
+void Hdf5File::write_strings(const std::string& name, const std::vector<std::string>& data,
+                             const std::string& description) {
+  ensure_groups(name);
+  if (file_->nameExists(name)) file_->unlink(name);
+  hsize_t dims[1] = {data.size()};
+  H5::DataSpace space(1, dims);
+  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  H5::DataSet ds = file_->createDataSet(name, type, space);
+  std::vector<const char*> ptrs;
+  for (const auto& s : data) ptrs.push_back(s.c_str());
+  if (!ptrs.empty()) ds.write(ptrs.data(), type);
+  put_string_attribute(ds, "units", "1");
+  if (!description.empty()) put_string_attribute(ds, "description", description);
+}
+
+void Hdf5File::attribute(const std::string& object, const std::string& key, const std::string& value) {
+  if (object == "/" || object.empty()) {
+    H5::Group g = file_->openGroup("/");
+    put_string_attribute(g, key, value);
+  } else if (file_->childObjType(object) == H5O_TYPE_GROUP) {
+    H5::Group g = file_->openGroup(object);
+    put_string_attribute(g, key, value);
+  } else {
+    H5::DataSet d = file_->openDataSet(object);
+    put_string_attribute(d, key, value);
+  }
+}
+
+void Hdf5File::attribute(const std::string& object, const std::string& key, double value) {
+  if (object == "/" || object.empty()) {
+    H5::Group g = file_->openGroup("/");
+    put_double_attribute(g, key, value);
+  } else if (file_->childObjType(object) == H5O_TYPE_GROUP) {
+    H5::Group g = file_->openGroup(object);
+    put_double_attribute(g, key, value);
+  } else {
+    H5::DataSet d = file_->openDataSet(object);
+    put_double_attribute(d, key, value);
+  }
+}
+
+void Hdf5File::commit() {
+  file_->flush(H5F_SCOPE_GLOBAL);
+  file_->close();
+  file_.reset();
+  std::error_code ec;
+  fs::rename(tmp_, path_, ec);
+  if (ec) throw InputError(path_, "(output file)", tmp_, "cannot be renamed into place: " + ec.message());
+  committed_ = true;
+}
+
+Hdf5Reader::Hdf5Reader(const std::string& path) : path_(path) {
+  H5::Exception::dontPrint();
+  try {
+    file_ = std::make_unique<H5::H5File>(path, H5F_ACC_RDONLY);
+  } catch (const H5::Exception&) {
+    throw InputError(path, "(file)", path, "is not a readable HDF5 file");
+  }
+}
+Hdf5Reader::~Hdf5Reader() = default;
+
+bool Hdf5Reader::exists(const std::string& name) const {
+  try {
+    return file_->nameExists(name);
+  } catch (const H5::Exception&) {
+    return false;
+  }
+}
+
+std::vector<double> Hdf5Reader::read(const std::string& name) const {
+  if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
+  H5::DataSet ds = file_->openDataSet(name);
+  H5::DataSpace sp = ds.getSpace();
+  std::vector<double> out(static_cast<std::size_t>(sp.getSimpleExtentNpoints()));
+  if (!out.empty()) ds.read(out.data(), H5::PredType::NATIVE_DOUBLE);
+  return out;
+}
+
+Eigen::MatrixXd Hdf5Reader::read_matrix(const std::string& name) const {
+  if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
+  H5::DataSet ds = file_->openDataSet(name);
+  H5::DataSpace sp = ds.getSpace();
+  hsize_t dims[2] = {0, 1};
+  const int rank = sp.getSimpleExtentNdims();
+  if (rank > 2)
+    throw InputError(path_, name, "rank " + std::to_string(rank), "expected a 1-D or 2-D dataset");
+  sp.getSimpleExtentDims(dims);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m(dims[0], rank == 2 ? dims[1] : 1);
+  if (m.size() > 0) ds.read(m.data(), H5::PredType::NATIVE_DOUBLE);
+  return m;
+}
+
+std::vector<std::string> Hdf5Reader::read_strings(const std::string& name) const {
+  if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
+  H5::DataSet ds = file_->openDataSet(name);
+  H5::DataSpace sp = ds.getSpace();
+  std::vector<char*> ptrs(static_cast<std::size_t>(sp.getSimpleExtentNpoints()));
+  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  if (!ptrs.empty()) ds.read(ptrs.data(), type);
+  std::vector<std::string> out;
+  for (char* p : ptrs) {
+    out.emplace_back(p ? p : "");
+    std::free(p);
+  }
+  return out;
+}
+
+std::string Hdf5Reader::attribute_string(const std::string& object, const std::string& key) const {
+  try {
+    H5::Attribute a;
+    if (object == "/" || file_->childObjType(object) == H5O_TYPE_GROUP)
+      a = file_->openGroup(object).openAttribute(key);
+    else
+      a = file_->openDataSet(object).openAttribute(key);
+    H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    std::string out;
+    a.read(type, out);
+    return out;
+  } catch (const H5::Exception&) {
+    throw InputError(path_, object + "@" + key, "(missing)", "string attribute not found");
+  }
+}
+
+double Hdf5Reader::attribute_double(const std::string& object, const std::string& key) const {
+  try {
+    H5::Attribute a;
+    if (object == "/" || file_->childObjType(object) == H5O_TYPE_GROUP)
+      a = file_->openGroup(object).openAttribute(key);
+    else
+      a = file_->openDataSet(object).openAttribute(key);
+    double v = 0;
+    a.read(H5::PredType::NATIVE_DOUBLE, &v);
+    return v;
+  } catch (const H5::Exception&) {
+    throw InputError(path_, object + "@" + key, "(missing)", "numeric attribute not found");
+  }
+}
+
+}  // namespace monotower

@@ -1,0 +1,73 @@
+#pragma once
+// An HDF5 output file that is never left half-written: everything goes to "<path>.tmp-<pid>",
+// and commit() renames it over <path>. Every dataset carries a `units` attribute (SI).
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace H5 {
+class H5File;
+class Group;
+}  // namespace H5
+
+namespace monotower {
+
+class Hdf5File {
+ public:
+  enum class Mode { Create, Amend };
+  /// Create: a new temporary file next to `path` (parent folders are created).
+  /// Amend: the temporary file starts as a copy of the existing `path`, so that datasets can be
+  /// added (e.g. by `verify`) and the old file is replaced only on commit().
+  explicit Hdf5File(std::string path, Mode mode = Mode::Create);
+  /// Without commit(), the temporary file is removed and `path` is untouched.
+  ~Hdf5File();
+  Hdf5File(const Hdf5File&) = delete;
+  Hdf5File& operator=(const Hdf5File&) = delete;
+
+  /// Datasets; `name` may hold groups ("/tip/displacement"), created on demand.
+  void write(const std::string& name, const std::vector<double>& data, const std::string& units,
+             const std::string& description = "");
+  /// A row-major rows x cols dataset.
+  void write(const std::string& name, const Eigen::MatrixXd& data, const std::string& units,
+             const std::string& description = "");
+  /// A rank-3 dataset (count x rows x cols), e.g. added mass over frequency.
+  void write(const std::string& name, const std::vector<Eigen::MatrixXd>& stack, const std::string& units,
+             const std::string& description = "");
+  void write_strings(const std::string& name, const std::vector<std::string>& data,
+                     const std::string& description = "");
+  /// Attributes on a group or dataset ("/" for the root).
+  void attribute(const std::string& object, const std::string& key, const std::string& value);
+  void attribute(const std::string& object, const std::string& key, double value);
+
+  /// Flushes, closes and renames the temporary file to the final path.
+  void commit();
+  const std::string& path() const { return path_; }
+  const std::string& temporary_path() const { return tmp_; }
+
+ private:
+  void ensure_groups(const std::string& name);
+  std::string path_, tmp_;
+  std::unique_ptr<H5::H5File> file_;
+  bool committed_ = false;
+};
+
+/// Read access to an output file (verify, tests).
+class Hdf5Reader {
+ public:
+  explicit Hdf5Reader(const std::string& path);
+  ~Hdf5Reader();
+  bool exists(const std::string& name) const;
+  std::vector<double> read(const std::string& name) const;
+  Eigen::MatrixXd read_matrix(const std::string& name) const;
+  std::vector<std::string> read_strings(const std::string& name) const;
+  std::string attribute_string(const std::string& object, const std::string& key) const;
+  double attribute_double(const std::string& object, const std::string& key) const;
+  std::string units(const std::string& name) const { return attribute_string(name, "units"); }
+
+ private:
+  std::string path_;
+  std::unique_ptr<H5::H5File> file_;
+};
+
+}  // namespace monotower
