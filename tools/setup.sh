@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# README's first command: install the missing Debian packages, configure and build into build/,
+# then run the main job on the embedded default. Usage: bash tools/setup.sh [--no-run]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(g++ cmake ninja-build pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools libfmt-dev
+          catch2 libtomlplusplus-dev libcli11-dev libfftw3-dev
+          python3-numpy python3-scipy python3-matplotlib python3-h5py)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build --target monotower
+
+if [ "${1:-}" != "--no-run" ]; then
+  # The main job on the embedded default.
+  ./build/monotower eigen models/draugen.toml
+fi
