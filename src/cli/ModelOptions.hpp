@@ -1,0 +1,36 @@
+#pragma once
+// The options every model-reading command shares: MODEL, --set, --external, --internal.
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "eigen/EigenAnalysis.hpp"
+#include "model/ModelFile.hpp"
+
+namespace monotower {
+
+struct ModelOptions {
+  std::string path;
+  std::vector<std::string> sets;
+  std::string external = "strip", internal = "strip";  // becomes trefftz when the Trefftz stages land
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("model", path, "model file (TOML), e.g. models/draugen.toml")->required();
+    cmd->add_option("--set", sets, "override a model key: --set soil.shear_modulus=2.456e8 (repeatable)");
+    cmd->add_option("--external", external, "external sea-water level: strip | trefftz ");
+    cmd->add_option("--internal", internal, "contained-liquid level: strip | trefftz ");
+  }
+  std::vector<Override> overrides() const {
+    std::vector<Override> o;
+    for (const auto& s : sets) o.push_back(parse_override(s));
+    return o;
+  }
+  AnalysisOptions analysis() const {
+    AnalysisOptions a;
+    a.external = external;
+    a.internal = internal;
+    return a;
+  }
+};
+
+}  // namespace monotower

@@ -1,0 +1,115 @@
+// `monotower sweep MODEL --param KEY --from A --to B --count N [--log] [-o FILE.csv]`: the eigen-analysis
+// over one model parameter (figures 8-13 of the paper); CSV table plus the same as HDF5 beside it.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/Commands.hpp"
+#include "cli/ModelOptions.hpp"
+#include "eigen/EigenAnalysis.hpp"
+#include "model/InputError.hpp"
+#include "model/ModelFile.hpp"
+#include "output/EigenOutput.hpp"
+#include "output/Hdf5File.hpp"
+
+namespace monotower {
+namespace {
+
+struct SweepArgs {
+  ModelOptions model;
+  std::string param;
+  double from = 0, to = 0;
+  int count = 10;
+  bool log = false;
+  std::string output = "output/sweep.csv";
+  int modes = 4;
+};
+
+int run_sweep(const SweepArgs& a) {
+  if (a.log && !(a.from > 0 && a.to > 0))
+    throw InputError("--from/--to", a.param, fmt::format("{} .. {}", a.from, a.to), "--log needs positive bounds");
+  std::vector<double> values;
+  for (int i = 0; i < a.count; ++i) {
+    const double s = a.count == 1 ? 0.0 : double(i) / (a.count - 1);
+    values.push_back(a.log ? a.from * std::pow(a.to / a.from, s) : a.from + (a.to - a.from) * s);
+  }
+  std::vector<EigenReport> reports;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    auto overrides = a.model.overrides();
+    overrides.push_back({a.param, fmt::format("{:.17g}", values[i])});
+    Model model = load_model(a.model.path, overrides);
+    EigenAnalysis an(model, a.model.analysis());
+    reports.push_back(make_eigen_report(an, a.modes));
+    std::cerr << fmt::format("\rsweep {}: {}/{}  {} = {:.6g}", model.name, i + 1, values.size(), a.param, values[i])
+              << std::flush;
+  }
+  std::cerr << "\n";
+  // CSV: one row per value; T_k, T_sk, T_ck, T0, T_c0 columns.
+  const auto& r0 = reports.front();
+  const std::size_t nt = r0.structural.size(), ns = r0.sloshing_periods.size(), nc = r0.coupled.size();
+  std::string tmp = a.output + ".tmp";
+  {
+    std::ofstream csv(tmp);
+    if (!csv) throw InputError("-o", "output", a.output, "cannot be written");
+    csv << a.param;
+    for (std::size_t k = 0; k < nt; ++k) csv << ",T" << k + 1;
+    for (std::size_t k = 0; k < ns; ++k) csv << ",Ts" << k + 1;
+    for (std::size_t k = 0; k < nc; ++k) csv << ",Tc" << k + 1 << ",Tc" << k + 1 << "_kind";
+    csv << ",T0,Tc0\n";
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      const auto& r = reports[i];
+      csv << fmt::format("{:.10g}", values[i]);
+      for (std::size_t k = 0; k < nt; ++k) csv << fmt::format(",{:.10g}", r.structural[k].period);
+      for (std::size_t k = 0; k < ns; ++k) csv << fmt::format(",{:.10g}", r.sloshing_periods[k]);
+      for (std::size_t k = 0; k < nc; ++k) csv << fmt::format(",{:.10g},{}", r.coupled[k].period, r.coupled[k].kind);
+      csv << fmt::format(",{:.10g},{:.10g}\n", r.heave_dry_period, r.heave_period);
+    }
+  }
+  std::rename(tmp.c_str(), a.output.c_str());
+  std::string h5 = a.output;
+  if (h5.size() > 4 && h5.substr(h5.size() - 4) == ".csv") h5 = h5.substr(0, h5.size() - 4);
+  h5 += ".h5";
+  Hdf5File f(h5);
+  f.attribute("/", "parameter", a.param);
+  f.attribute("/", "model_file", a.model.path);
+  f.write("/parameter", values, "SI units of " + a.param, "swept model parameter");
+  auto column = [&](auto get, std::size_t n) {
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(reports.size()), static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < reports.size(); ++i)
+      for (std::size_t k = 0; k < n; ++k) m(Eigen::Index(i), Eigen::Index(k)) = get(reports[i], k);
+    return m;
+  };
+  f.write("/structural_periods", column([](const EigenReport& r, std::size_t k) { return r.structural[k].period; }, nt),
+          "s", "T_k per parameter value (rows)");
+  f.write("/sloshing_periods", column([](const EigenReport& r, std::size_t k) { return r.sloshing_periods[k]; }, ns),
+          "s", "T_sk per parameter value");
+  f.write("/coupled_periods", column([](const EigenReport& r, std::size_t k) { return r.coupled[k].period; }, nc), "s",
+          "T_ck per parameter value");
+  f.write("/coupled_sloshing_share",
+          column([](const EigenReport& r, std::size_t k) { return r.coupled[k].sloshing_energy_share; }, nc), "1",
+          "kinetic-energy share of the sloshing modes per coupled mode");
+  f.commit();
+  std::cout << fmt::format("wrote {} and {} ({} values of {})\n", a.output, h5, values.size(), a.param);
+  return 0;
+}
+
+}  // namespace
+
+void register_sweep(CLI::App& app, std::vector<CommandRunner>& runners) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand("sweep", "eigenperiods over one model parameter (CSV + HDF5)");
+  args->model.add_to(cmd);
+  cmd->add_option("--param", args->param, "model key to vary, e.g. soil.shear_modulus")->required();
+  cmd->add_option("--from", args->from, "first value (SI)")->required();
+  cmd->add_option("--to", args->to, "last value (SI)")->required();
+  cmd->add_option("--count", args->count, "number of values")->check(CLI::Range(1, 100000));
+  cmd->add_flag("--log", args->log, "logarithmic spacing");
+  cmd->add_option("-o,--output", args->output, "CSV file (the HDF5 file is written beside it)");
+  cmd->add_option("--modes", args->modes, "structural and coupled modes per row")->check(CLI::Range(1, 50));
+  runners.push_back({cmd, [args] { return run_sweep(*args); }});
+}
+
+}  // namespace monotower
