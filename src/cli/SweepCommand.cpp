@@ -30,7 +30,8 @@ struct SweepArgs {
 
 int run_sweep(const SweepArgs& a) {
   if (a.log && !(a.from > 0 && a.to > 0))
-    throw InputError("--from/--to", a.param, fmt::format("{} .. {}", a.from, a.to), "--log needs positive bounds");
+    throw InputError("--from/--to", a.param, fmt::format("{} .. {}", a.from, a.to),
+                     "--log needs positive bounds");
   std::vector<double> values;
   for (int i = 0; i < a.count; ++i) {
     const double s = a.count == 1 ? 0.0 : double(i) / (a.count - 1);
@@ -43,7 +44,8 @@ int run_sweep(const SweepArgs& a) {
     Model model = load_model(a.model.path, overrides);
     EigenAnalysis an(model, a.model.analysis());
     reports.push_back(make_eigen_report(an, a.modes));
-    std::cerr << fmt::format("\rsweep {}: {}/{}  {} = {:.6g}", model.name, i + 1, values.size(), a.param, values[i])
+    std::cerr << fmt::format("\rsweep {}: {}/{}  {} = {:.6g}", model.name, i + 1, values.size(), a.param,
+                             values[i])
               << std::flush;
   }
   std::cerr << "\n";
@@ -64,7 +66,8 @@ int run_sweep(const SweepArgs& a) {
       csv << fmt::format("{:.10g}", values[i]);
       for (std::size_t k = 0; k < nt; ++k) csv << fmt::format(",{:.10g}", r.structural[k].period);
       for (std::size_t k = 0; k < ns; ++k) csv << fmt::format(",{:.10g}", r.sloshing_periods[k]);
-      for (std::size_t k = 0; k < nc; ++k) csv << fmt::format(",{:.10g},{}", r.coupled[k].period, r.coupled[k].kind);
+      for (std::size_t k = 0; k < nc; ++k)
+        csv << fmt::format(",{:.10g},{}", r.coupled[k].period, r.coupled[k].kind);
       csv << fmt::format(",{:.10g},{:.10g}\n", r.heave_dry_period, r.heave_period);
     }
   }
@@ -82,15 +85,18 @@ int run_sweep(const SweepArgs& a) {
       for (std::size_t k = 0; k < n; ++k) m(Eigen::Index(i), Eigen::Index(k)) = get(reports[i], k);
     return m;
   };
-  f.write("/structural_periods", column([](const EigenReport& r, std::size_t k) { return r.structural[k].period; }, nt),
-          "s", "T_k per parameter value (rows)");
-  f.write("/sloshing_periods", column([](const EigenReport& r, std::size_t k) { return r.sloshing_periods[k]; }, ns),
-          "s", "T_sk per parameter value");
-  f.write("/coupled_periods", column([](const EigenReport& r, std::size_t k) { return r.coupled[k].period; }, nc), "s",
+  f.write("/structural_periods",
+          column([](const EigenReport& r, std::size_t k) { return r.structural[k].period; }, nt), "s",
+          "T_k per parameter value (rows)");
+  f.write("/sloshing_periods",
+          column([](const EigenReport& r, std::size_t k) { return r.sloshing_periods[k]; }, ns), "s",
+          "T_sk per parameter value");
+  f.write("/coupled_periods",
+          column([](const EigenReport& r, std::size_t k) { return r.coupled[k].period; }, nc), "s",
           "T_ck per parameter value");
   f.write("/coupled_sloshing_share",
-          column([](const EigenReport& r, std::size_t k) { return r.coupled[k].sloshing_energy_share; }, nc), "1",
-          "kinetic-energy share of the sloshing modes per coupled mode");
+          column([](const EigenReport& r, std::size_t k) { return r.coupled[k].sloshing_energy_share; }, nc),
+          "1", "kinetic-energy share of the sloshing modes per coupled mode");
   f.commit();
   std::cout << fmt::format("wrote {} and {} ({} values of {})\n", a.output, h5, values.size(), a.param);
   return 0;
