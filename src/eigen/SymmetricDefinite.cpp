@@ -5,31 +5,66 @@
 #include "model/InputError.hpp"
 
 namespace monotower {
+namespace {
 
-EigenPairs solve_symmetric_definite(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
-  const Eigen::Index n = A.rows();
-  Eigen::VectorXd s(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!(B(i, i) > 0))
-      throw NumericalError("mass matrix M_B is not positive definite (diagonal entry " + std::to_string(i) +
-                           " = " + std::to_string(B(i, i)) + ")");
-    s[i] = 1.0 / std::sqrt(B(i, i));
+// Jacobi scaling s_i = 1/sqrt(X_ii); throws when a diagonal entry is not positive.
+Eigen::VectorXd jacobi(const Eigen::MatrixXd& X, const char* what) {
+  Eigen::VectorXd s(X.rows());
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    if (!(X(i, i) > 0))
+      throw NumericalError(std::string(what) + " is not positive definite (diagonal entry " +
+                           std::to_string(i) + " = " + std::to_string(X(i, i)) + ")");
+    s[i] = 1.0 / std::sqrt(X(i, i));
   }
-  const Eigen::MatrixXd As = s.asDiagonal() * (0.5 * (A + A.transpose())) * s.asDiagonal();
-  const Eigen::MatrixXd Bs = s.asDiagonal() * (0.5 * (B + B.transpose())) * s.asDiagonal();
-  Eigen::LLT<Eigen::MatrixXd> llt(Bs);
-  if (llt.info() != Eigen::Success)
-    throw NumericalError("mass matrix M_B is not positive definite (Cholesky failed)");
-  // C = L^-1 As L^-T
-  Eigen::MatrixXd C = llt.matrixL().solve(As);
+  return s;
+}
+
+// Eigenpairs of P x = mu Q x with Q SPD after scaling: mu ascending, Q-orthonormal x.
+bool reduce(const Eigen::MatrixXd& P, const Eigen::MatrixXd& Q, const Eigen::VectorXd& s, Eigen::VectorXd& mu,
+            Eigen::MatrixXd& X) {
+  const Eigen::MatrixXd Ps = s.asDiagonal() * (0.5 * (P + P.transpose())) * s.asDiagonal();
+  const Eigen::MatrixXd Qs = s.asDiagonal() * (0.5 * (Q + Q.transpose())) * s.asDiagonal();
+  Eigen::LLT<Eigen::MatrixXd> llt(Qs);
+  if (llt.info() != Eigen::Success) return false;
+  Eigen::MatrixXd C = llt.matrixL().solve(Ps);
   C = llt.matrixL().solve(C.transpose()).transpose();
   C = 0.5 * (C + C.transpose());
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(C);
   if (es.info() != Eigen::Success) throw NumericalError("symmetric eigen-solver did not converge");
+  mu = es.eigenvalues();
+  X = s.asDiagonal() * llt.matrixU().solve(es.eigenvectors());
+  return true;
+}
+
+}  // namespace
+
+EigenPairs solve_symmetric_definite(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  const Eigen::Index n = A.rows();
   EigenPairs out;
-  out.values = es.eigenvalues();
-  Eigen::MatrixXd Y = llt.matrixU().solve(es.eigenvectors());  // L^-T y
-  out.vectors = s.asDiagonal() * Y;
+  Eigen::VectorXd mu;
+  Eigen::MatrixXd X;
+  // Preferred: the inverted problem B x = mu A x with mu = 1/lambda (A, the stiffness, SPD for a stable
+  // structure). Its largest mu, the longest periods, then carry full relative accuracy, whatever the
+  // spread of the stiff caisson/soil modes (a plain Cholesky of B loses digits in proportion to
+  // lambda_max / lambda for the low modes).
+  bool a_definite = true;
+  for (Eigen::Index i = 0; i < n; ++i) a_definite = a_definite && A(i, i) > 0;
+  if (a_definite && reduce(B, A, jacobi(A, "stiffness matrix M_A"), mu, X) && mu.minCoeff() > 0) {
+    out.values.resize(n);
+    out.vectors.resize(n, n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Eigen::Index j = n - 1 - k;  // descending mu = ascending lambda
+      out.values[k] = 1.0 / mu[j];
+      const Eigen::VectorXd x = X.col(j);
+      out.vectors.col(k) = x / std::sqrt(x.dot(B * x));  // B-orthonormal
+    }
+    return out;
+  }
+  // Fallback (A indefinite: a buckled or unstable configuration gives lambda <= 0).
+  if (!reduce(A, B, jacobi(B, "mass matrix M_B"), mu, X))
+    throw NumericalError("mass matrix M_B is not positive definite (Cholesky failed)");
+  out.values = mu;
+  out.vectors = X;
   return out;
 }
 

@@ -1,0 +1,92 @@
+// `monotower simulate SCENARIO [--set key=value]... [-o FILE] [--csv]`: one time-domain run.
+#include <fmt/core.h>
+
+#include <iostream>
+#include <memory>
+
+#include "cli/Commands.hpp"
+#include "eigen/EigenAnalysis.hpp"
+#include "model/InputError.hpp"
+#include "output/SimulationOutput.hpp"
+#include "scenario/Scenario.hpp"
+#include "statespace/TimeDomainModel.hpp"
+
+namespace monotower {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string output;
+  bool csv = false;
+  std::string external = "strip", internal = "strip";
+};
+
+int run_simulate(const SimulateArgs& a) {
+  std::vector<Override> overrides;
+  for (const auto& s : a.sets) overrides.push_back(parse_override(s));
+  Scenario sc = load_scenario(a.scenario, overrides);
+  if (!a.output.empty()) sc.output_file = a.output;
+  AnalysisOptions opt;
+  opt.external = a.external;
+  opt.internal = a.internal;
+  EigenAnalysis an(sc.model, opt);
+  TimeDomainModel td = build_time_domain(an, sc);
+  std::vector<Mode> coupled = an.coupled_modes(std::min(td.modes, 12));
+
+  IntegratorSettings set;
+  const auto& sim = sc.simulation;
+  set.method = sim.integrator == "ida"
+                   ? Method::Ida
+                   : (sim.integrator == "cvode-adams" ? Method::CvodeAdams : Method::CvodeBdf);
+  set.rtol = sim.rtol;
+  set.atol = sim.atol;
+  set.max_step = sim.max_step;
+  set.sample_interval = sim.sample_interval;
+  set.duration = sim.duration;
+  double last_print = -1;
+  const bool progress = sim.duration > 0;
+  auto on_sample = [&](const Sample& s) {
+    if (progress && s.t - last_print >= sim.duration / 50) {
+      std::cerr << fmt::format("\rsimulate {}: t = {:.1f} / {:.1f} s", sc.name, s.t, sim.duration)
+                << std::flush;
+      last_print = s.t;
+    }
+  };
+  IntegrationResult res = integrate(td.system, td.q0, td.v0, set, on_sample);
+  std::cerr << "\n";
+  SimulationRecord rec = record_samples(td, res);
+  write_simulation(sc.output_file, sc, an, td, res, rec, coupled, sim.integrator);
+  if (a.csv || sc.csv) {
+    std::string csv = sc.output_file;
+    if (csv.size() > 3 && csv.substr(csv.size() - 3) == ".h5") csv = csv.substr(0, csv.size() - 3);
+    write_simulation_csv(csv + ".csv", rec);
+  }
+  std::cout << fmt::format("{}: {} samples to t = {:.3f} s, {} retained modes, radiation {}, {} -> {}\n",
+                           sc.name, rec.time.size(), res.last_good_time, td.modes, sim.radiation,
+                           res.stats.describe(), sc.output_file);
+  if (!res.ok)
+    throw NumericalError(res.message + " (last good time " + std::to_string(res.last_good_time) +
+                         " s; the samples up to then are in " + sc.output_file + ")");
+  return 0;
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app, std::vector<CommandRunner>& runners) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "a time-domain run: free decay or impulse test (HDF5 output)");
+  cmd->add_option("scenario", args->scenario, "scenario file (TOML), e.g. scenarios/draugen-free-decay.toml")
+      ->required();
+  cmd->add_option(
+      "--set", args->sets,
+      "override a scenario key (simulation.duration=600) or a model key (model.soil.shear_modulus=...)");
+  cmd->add_option("-o,--output", args->output, "HDF5 output file (default output/<name>.h5)");
+  cmd->add_flag("--csv", args->csv, "also write the time histories as CSV");
+  cmd->add_option("--external", args->external, "external sea-water level: strip | trefftz");
+  cmd->add_option("--internal", args->internal, "contained-liquid level: strip | trefftz");
+  runners.push_back({cmd, [args] { return run_simulate(*args); }});
+}
+
+}  // namespace monotower

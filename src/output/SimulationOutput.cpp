@@ -1,0 +1,134 @@
+#include "output/SimulationOutput.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "hydro/HeaveHydro.hpp"
+#include "model/InputError.hpp"
+#include "output/Hdf5File.hpp"
+
+namespace monotower {
+
+SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResult& res) {
+  SimulationRecord r;
+  const auto& M = td.system.M;
+  const auto& K = td.system.K;
+  const Eigen::Index ns = static_cast<Eigen::Index>(res.samples.size());
+  r.modal_structural.resize(ns, td.modes);
+  r.modal_sloshing.resize(ns, td.sloshing_block.rows());
+  double radiated = 0, prev_power = 0, prev_t = 0;
+  for (Eigen::Index i = 0; i < ns; ++i) {
+    const Sample& s = res.samples[static_cast<std::size_t>(i)];
+    r.time.push_back(s.t);
+    r.tip.push_back(td.tip_displacement.dot(s.q));
+    r.tip_rotation.push_back(td.tip_rotation.dot(s.q));
+    r.tip_acceleration.push_back(td.tip_displacement.dot(s.qdd));
+    r.base.push_back(td.base_displacement.dot(s.q));
+    r.base_rotation.push_back(td.base_rotation.dot(s.q));
+    r.wall.push_back(td.wall_elevation.dot(s.q));
+    r.heave.push_back(td.heave_displacement.dot(s.q));
+    r.kinetic.push_back(0.5 * s.qd.dot(M * s.qd));
+    r.potential.push_back(0.5 * s.q.dot(K * s.q));
+    // Radiated (and dissipated) work: int q'^T (f_rad + C q') dt, trapezoid over the samples.
+    double power = s.f_rad.size() ? s.qd.dot(s.f_rad) : 0.0;
+    if (td.system.C.size()) power += s.qd.dot(td.system.C * s.qd);
+    if (i > 0) radiated += 0.5 * (power + prev_power) * (s.t - prev_t);
+    prev_power = power, prev_t = s.t;
+    r.radiated.push_back(radiated);
+    r.modal_structural.row(i) = s.q.head(td.modes).transpose();
+    if (r.modal_sloshing.cols() > 0) r.modal_sloshing.row(i) = (td.sloshing_block * s.q).transpose();
+  }
+  return r;
+}
+
+void write_simulation(const std::string& path, const Scenario& sc, const EigenAnalysis& an,
+                      const TimeDomainModel& td, const IntegrationResult& res, const SimulationRecord& r,
+                      const std::vector<Mode>& coupled, const std::string& integrator_name) {
+  Hdf5File f(path);
+  f.attribute("/", "model", an.model().source_text);
+  f.attribute("/", "scenario", sc.source_text);
+  f.attribute("/", "software_version", std::string(MONOTOWER_VERSION));
+  f.attribute("/", "integrator", integrator_name);
+  f.attribute("/", "rtol", sc.simulation.rtol);
+  f.attribute("/", "atol", sc.simulation.atol);
+  f.attribute("/", "radiation", sc.simulation.radiation);
+  f.attribute("/", "hydro_external", an.external().level());
+  f.attribute("/", "hydro_internal", an.internal().level);
+  f.attribute("/", "completed", res.ok ? "true" : "false");
+  f.attribute("/", "message", res.message);
+  f.attribute("/", "last_good_time", res.last_good_time);
+  f.write("/time", r.time, "s", "sample times");
+  f.write("/tip/displacement", r.tip, "m", "tower-top displacement W(L, t), +y");
+  f.write("/tip/rotation", r.tip_rotation, "rad", "tower-top rotation dW/dz(L, t)");
+  f.write("/tip/acceleration", r.tip_acceleration, "m/s^2", "tower-top acceleration");
+  f.write("/base/displacement", r.base, "m", "W(0, t)");
+  f.write("/base/rotation", r.base_rotation, "rad", "dW/dz(0, t)");
+  f.write("/sloshing/wall_elevation", r.wall, "m",
+          "total free-surface elevation at the shaft wall, theta = pi/2");
+  f.write("/modal/structural", r.modal_structural, "m",
+          "samples x retained coupled modes: modal coordinates eta");
+  f.write("/modal/sloshing", r.modal_sloshing, "m", "samples x Q_s: wall elevation of each sloshing mode");
+  f.write("/heave/displacement", r.heave, "m", "vertical displacement v3(t)");
+  f.write("/energy/kinetic", r.kinetic, "J", "1/2 q'^T M q'");
+  f.write("/energy/potential", r.potential, "J", "1/2 q^T K q");
+  f.write("/energy/radiated", r.radiated, "J", "int q'^T (f_rad + C q') dt: radiated and dissipated work");
+  if (td.kernel) {
+    f.write("/radiation/kernel_time", td.kernel->times(), "s", "time grid of the retardation kernel");
+    f.write("/radiation/kernel", td.kernel->samples(), "kg/s^2", "K_r(t) on the retained modes (+ heave)");
+    f.write("/radiation/omega", td.kernel_omega, "rad/s", "frequency grid of B(omega)");
+    f.attribute("/radiation/kernel", "r_omega", td.kernel->truncation().r_omega);
+    f.attribute("/radiation/kernel", "r_t", td.kernel->truncation().r_t);
+    if (td.fit) {
+      f.attribute("/radiation/kernel", "state_space_order", double(td.fit->order));
+      f.attribute("/radiation/kernel", "state_space_fit_error", td.fit->fit_error);
+    }
+  }
+  std::vector<double> tc;
+  std::vector<std::string> kinds;
+  for (const auto& m : coupled) tc.push_back(m.period), kinds.push_back(m.kind);
+  f.write("/eigen/coupled_periods", tc, "s", "roots of (58), each mode at its own sigma^2");
+  f.write_strings("/eigen/coupled_kinds", kinds, "structural | sloshing | mixed");
+  f.write("/eigen/frozen_periods", td.frozen_periods, "s",
+          "eigenperiods of the matrices actually integrated");
+  f.write("/eigen/retained_periods", td.retained_periods, "s", "frozen periods of the retained modes");
+  const HeavePeriod hp = heave_period(an);
+  f.write("/eigen/heave_period", std::vector<double>{hp.period}, "s", "heave period T_c0 of (40)");
+  f.attribute("/eigen/frozen_periods", "frozen_omega", td.frozen_omega);
+  // The pure-ODE state space x' = A x + B u, tip = C x (convolution radiation is not a pure ODE).
+  if (td.system.radiation.model != RadiationModel::Convolution) {
+    FirstOrderForm ff = first_order_form(td.system, td.q0, td.v0);
+    f.write("/statespace/A", ff.A, "1/s", "x' = A x + B u, x = (eta, eta', x_rad)");
+    f.write("/statespace/B", ff.B, "m/(N s^2)", "input matrix for the load vector u (N)");
+    f.write("/statespace/C", ff.output_matrix(td.tip_displacement), "1", "tip displacement = C x");
+    f.write("/statespace/x0", std::vector<double>(ff.x0.data(), ff.x0.data() + ff.x0.size()), "m, m/s",
+            "initial state");
+  }
+  const auto& st = res.stats;
+  f.write("/solver/statistics",
+          std::vector<double>{double(st.steps), double(st.rhs_evals), double(st.err_test_fails),
+                              double(st.nonlin_conv_fails), double(st.lin_setups)},
+          "1", "steps, rhs evaluations, error-test failures, nonlinear convergence failures, linear setups");
+  f.attribute("/solver/statistics", "wall_seconds", st.wall_seconds);
+  f.commit();
+}
+
+void write_simulation_csv(const std::string& path, const SimulationRecord& r) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp);
+    if (!o) throw InputError("--csv", "output", path, "cannot be written");
+    o << "time_s,tip_displacement_m,tip_rotation_rad,tip_acceleration_m_s2,base_displacement_m,base_rotation_"
+         "rad,"
+         "wall_elevation_m,heave_m,kinetic_J,potential_J,radiated_J\n";
+    for (std::size_t i = 0; i < r.time.size(); ++i)
+      o << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+                       r.time[i], r.tip[i], r.tip_rotation[i], r.tip_acceleration[i], r.base[i],
+                       r.base_rotation[i], r.wall[i], r.heave[i], r.kinetic[i], r.potential[i],
+                       r.radiated[i]);
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+}  // namespace monotower

@@ -1,0 +1,27 @@
+#pragma once
+// Output stage for a time-domain run: one HDF5 file (written atomically, every dataset with `units`),
+// and optionally the time histories as CSV with a header row.
+#include <string>
+
+#include "eigen/EigenAnalysis.hpp"
+#include "scenario/Scenario.hpp"
+#include "statespace/TimeDomainModel.hpp"
+#include "timedomain/LinearIntegrator.hpp"
+
+namespace monotower {
+
+struct SimulationRecord {
+  std::vector<double> time, tip, tip_rotation, tip_acceleration, base, base_rotation, wall, heave;
+  std::vector<double> kinetic, potential, radiated;
+  Eigen::MatrixXd modal_structural, modal_sloshing;  // samples x retained modes, samples x Q_s
+};
+
+SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResult& result);
+
+void write_simulation(const std::string& path, const Scenario& scenario, const EigenAnalysis& analysis,
+                      const TimeDomainModel& td, const IntegrationResult& result, const SimulationRecord& rec,
+                      const std::vector<Mode>& coupled, const std::string& integrator_name);
+
+void write_simulation_csv(const std::string& path, const SimulationRecord& rec);
+
+}  // namespace monotower

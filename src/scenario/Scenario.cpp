@@ -1,0 +1,200 @@
+#include "scenario/Scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "model/InputError.hpp"
+#include "model/TomlAccess.hpp"
+
+namespace monotower {
+namespace {
+const std::set<std::string>& scenario_schema() {
+  static const std::set<std::string> keys = {
+      "name",
+      "model",
+      "model_overrides",
+      "initial",
+      "initial.kind",
+      "initial.value",
+      "initial.mode",
+      "load",
+      "load[]",
+      "load[].kind",
+      "load[].z",
+      "load[].direction",
+      "load[].start",
+      "load[].duration",
+      "load[].peak",
+      "load[].impulse",
+      "simulation",
+      "simulation.duration",
+      "simulation.sample_interval",
+      "simulation.integrator",
+      "simulation.rtol",
+      "simulation.atol",
+      "simulation.max_step",
+      "simulation.radiation",
+      "simulation.frozen_omega",
+      "simulation.mode_cutoff_period",
+      "simulation.mode_count",
+      "simulation.kernel_omega_max",
+      "simulation.kernel_duration",
+      "simulation.kernel_frequencies",
+      "simulation.allow_kernel_truncation",
+      "damping",
+      "damping.structural_ratio",
+      "damping.soil_dashpots",
+      "output",
+      "output.file",
+      "output.csv",
+      "verify",
+      "verify.expect",
+      "verify.tolerance",
+  };
+  return keys;
+}
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "(file)", path, "cannot be read: give an existing scenario file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  toml::table root = parse_toml_text(buffer.str(), path);
+  std::vector<Override> model_overrides;
+  for (const auto& o : overrides) {
+    if (o.key.rfind("model.", 0) == 0)
+      model_overrides.push_back({o.key.substr(6), o.value});
+    else
+      apply_override(root, o.key, o.value, scenario_schema(), path);
+  }
+  // [model_overrides] is free-form (model keys, checked by the model loader), so skip it here.
+  toml::table checked = root;
+  checked.erase("model_overrides");
+  check_known_keys(checked, scenario_schema(), path);
+  TomlReader r(root, path);
+  Scenario s;
+  s.source_file = path;
+  s.name = r.string("name");
+  const std::string model_rel = r.string("model");
+  namespace fs = std::filesystem;
+  s.model_path = (fs::path(path).parent_path() / model_rel).lexically_normal().string();
+  if (!fs::exists(s.model_path))
+    throw InputError(path, "model", "\"" + model_rel + "\"",
+                     "no model file at " + s.model_path + " (the path is relative to the scenario)");
+  std::vector<Override> all;
+  if (auto mo = r.table("model_overrides")) {
+    for (const auto& [k, v] : *mo) {
+      std::ostringstream val;
+      if (auto str = v.as_string())
+        val << '"' << str->get() << '"';
+      else if (auto d = v.as_floating_point()) {
+        val.precision(17);
+        val << d->get();
+      } else if (auto i = v.as_integer())
+        val << i->get();
+      else if (auto b = v.as_boolean())
+        val << (b->get() ? "true" : "false");
+      else
+        throw InputError(path, "model_overrides." + std::string(k.str()), "(table or array)",
+                         "give a number, a string or a boolean (an array: use --set model.KEY=[...])");
+      all.push_back({std::string(k.str()), val.str()});
+    }
+  }
+  for (const auto& o : model_overrides) all.push_back(o);
+  s.model = load_model(s.model_path, all);
+
+  // [initial]
+  s.initial.kind = r.choice_or("initial.kind", "rest",
+                               {"rest", "tip_force", "tip_displacement", "mode", "sloshing", "heave"});
+  s.initial.value = r.number_or("initial.value", 0.0, Rule::Finite);
+  s.initial.mode = r.integer_or("initial.mode", 1, 1, 1000);
+  if (s.initial.kind == "sloshing" && s.initial.mode > s.model.discretisation.sloshing_modes)
+    throw InputError(path, "initial.mode", std::to_string(s.initial.mode),
+                     "must be at most discretisation.sloshing_modes = " +
+                         std::to_string(s.model.discretisation.sloshing_modes));
+
+  // [[load]]
+  if (r.has("load")) {
+    const toml::array* loads = r.array("load");
+    for (std::size_t i = 0; i < loads->size(); ++i) {
+      const std::string b = "load[" + std::to_string(i) + "]";
+      Load l;
+      l.kind = r.choice_or(b + ".kind", "half_sine", {"half_sine", "rectangular"});
+      l.direction = r.choice_or(b + ".direction", "horizontal", {"horizontal", "vertical"});
+      l.z = r.number_or(b + ".z", s.model.tower.length, Rule::NonNegative);
+      if (l.z > s.model.tower.length)
+        throw InputError(path, b + ".z", num(l.z),
+                         "must lie on the tower, 0 <= z <= length = " + num(s.model.tower.length));
+      l.start = r.number_or(b + ".start", 0.0, Rule::NonNegative);
+      l.duration = r.number(b + ".duration", Rule::Positive);
+      const bool has_peak = r.has(b + ".peak"), has_impulse = r.has(b + ".impulse");
+      if (has_peak == has_impulse)
+        throw InputError(path, b + ".peak", has_peak ? r.show_key(b + ".peak") : "(missing)",
+                         "give exactly one of peak (N) or impulse (N s)");
+      if (has_peak) {
+        l.peak = r.number(b + ".peak", Rule::Finite);
+      } else {
+        const double j = r.number(b + ".impulse", Rule::Finite);
+        // half-sine: J = 2 P T / pi; rectangular: J = P T
+        l.peak = l.kind == "half_sine" ? j * 3.14159265358979323846 / (2 * l.duration) : j / l.duration;
+      }
+      s.loads.push_back(l);
+    }
+  }
+
+  // [simulation]
+  auto& sim = s.simulation;
+  sim.duration = r.number_or("simulation.duration", sim.duration, Rule::Positive);
+  sim.sample_interval = r.number_or("simulation.sample_interval", sim.sample_interval, Rule::Positive);
+  if (sim.sample_interval > sim.duration)
+    throw InputError(path, "simulation.sample_interval", num(sim.sample_interval),
+                     "must not exceed simulation.duration = " + num(sim.duration));
+  sim.integrator = r.choice_or("simulation.integrator", sim.integrator, {"cvode-bdf", "cvode-adams", "ida"});
+  sim.rtol = r.number_or("simulation.rtol", sim.rtol, Rule::Positive);
+  sim.atol = r.number_or("simulation.atol", sim.atol, Rule::Positive);
+  sim.max_step = r.number_or("simulation.max_step", sim.max_step, Rule::NonNegative);
+  sim.radiation =
+      r.choice_or("simulation.radiation", sim.radiation, {"convolution", "state-space", "frozen", "none"});
+  sim.frozen_omega = r.number_or("simulation.frozen_omega", sim.frozen_omega, Rule::NonNegative);
+  sim.mode_cutoff_period =
+      r.number_or("simulation.mode_cutoff_period", sim.mode_cutoff_period, Rule::Positive);
+  sim.mode_count = r.integer_or("simulation.mode_count", 0, 0, 1000);
+  sim.kernel_omega_max = r.number_or("simulation.kernel_omega_max", 0.0, Rule::NonNegative);
+  sim.kernel_duration = r.number_or("simulation.kernel_duration", 0.0, Rule::NonNegative);
+  sim.kernel_frequencies = r.integer_or("simulation.kernel_frequencies", sim.kernel_frequencies, 8, 100000);
+  sim.allow_kernel_truncation = r.boolean_or("simulation.allow_kernel_truncation", false);
+
+  s.damping.structural_ratio = r.number_or("damping.structural_ratio", 0.0, Rule::NonNegative);
+  if (s.damping.structural_ratio >= 1)
+    throw InputError(path, "damping.structural_ratio", num(s.damping.structural_ratio), "must lie in [0, 1)");
+  s.damping.soil_dashpots = r.boolean_or("damping.soil_dashpots", false);
+
+  s.output_file = r.string_or("output.file", "output/" + s.name + ".h5");
+  s.csv = r.boolean_or("output.csv", false);
+  if (r.has("verify.expect")) {
+    const toml::array* e = r.array("verify.expect");
+    for (std::size_t i = 0; i < e->size(); ++i) {
+      auto v = (*e)[i].value<std::string>();
+      if (!v)
+        throw InputError(path, "verify.expect", r.show_key("verify.expect"),
+                         "must be an array of strings like \"Tc1\"");
+      s.expect.push_back(*v);
+    }
+  }
+  s.verify_tolerance = r.number_or("verify.tolerance", 0.005, Rule::Positive);
+  std::ostringstream text;
+  text << root;
+  s.source_text = text.str();
+  return s;
+}
+
+}  // namespace monotower
