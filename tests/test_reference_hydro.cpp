@@ -138,17 +138,18 @@ TEST_CASE("uniform cylinder: rigid-lid and zero-potential limits", "[reference][
   const auto zero = cyl.low_frequency_limit(modes);
   CHECK(zero.added_mass(0, 0) == Approx(kRho * kPi * 8.2 * 8.2 * 250.0).epsilon(1e-13));
   // A(omega) -> A(0) as omega -> 0 (difference O((ka)^2 log ka)); at omega = 0.001 rad/s (ka = 1.7e-4)
-  // tolerance 1e-6 relative (measured 2e-7 on a = 1, d = 4).
+  // tolerance 1e-6 relative (measured 3e-7).
   const auto low = cyl.coefficients(0.001, modes);
   CHECK(max_rel_diff(low.added_mass, zero.added_mass) < 1e-6);
   CHECK(max_rel_diff(low.added_mass, zero.added_mass) <
         max_rel_diff(cyl.coefficients(0.01, modes).added_mass, zero.added_mass));
 
   // High frequency: A(omega) -> A(inf) like 1/(ka) (near-surface layer of thickness 1/k). Small geometry
-  // a = 1, d = 4 so that 1500 modes resolve k up to 80/m: the gap A(inf) - A must halve (ratio 1.7..2.6) as
-  // ka doubles, and be below 1 % at ka = 80.
+  // a = 1, d = 4 so that 600 modes resolve k up to 80/m (1500 modes change the gaps by 1e-4 of themselves):
+  // the gap A(inf) - A must halve (ratio 1.9..2.3, measured 2.05..2.11) as ka doubles, and be below 1 % at
+  // ka = 80 (measured 0.41 %).
   UniformCylinder::Options many;
-  many.modes = 1500;
+  many.modes = 600;
   const UniformCylinder small(1.0, 4.0, kRho, kG, many);
   const double a_inf = small.high_frequency_limit(modes).added_mass(0, 0);
   double previous_gap = 0.0;
@@ -157,8 +158,8 @@ TEST_CASE("uniform cylinder: rigid-lid and zero-potential limits", "[reference][
     const double gap = a_inf - small.coefficients(omega, modes).added_mass(0, 0);
     CHECK(gap > 0.0);
     if (previous_gap > 0.0) {
-      CHECK(previous_gap / gap > 1.7);
-      CHECK(previous_gap / gap < 2.6);
+      CHECK(previous_gap / gap > 1.9);
+      CHECK(previous_gap / gap < 2.3);
     }
     previous_gap = gap;
   }
@@ -199,27 +200,31 @@ TEST_CASE("stepped cylinder: c = 0 reproduces the uniform cylinder in surge", "[
 }
 
 TEST_CASE("stepped cylinder: b -> a reproduces the uniform cylinder", "[reference][hydro]") {
-  // Reference: UniformCylinder(a) for W = 1 and W = z/L. With b = a (1 + 1e-4) the caisson step changes A and
-  // B by O(1e-4) (measured 3e-5); tolerance 2e-4 relative, all entries, over the comparison frequencies.
+  // Reference: UniformCylinder(a) for W = 1 and W = z/L. With b = a (1 + 1e-5) the step itself changes A and
+  // B by O(1e-5); tolerance 5e-5 relative, all entries, at the comparison frequencies and for A(0) (measured
+  // 1.5e-5: B scales with the step, A has a 1.5e-5 floor of the two truncations). A(inf) converges only like
+  // N^-2 (the wall meets phi = 0 at the waterline): tolerance 3e-4 (measured 1.2e-4 at the default N_I =
+  // 150).
   const Case c = kDraugenSlender;
   const UniformCylinder uni(c.a, c.d, kRho, kG);
-  const SteppedCylinder st(c.a, c.a * (1.0 + 1e-4), c.c, c.d, kRho, kG);
+  const SteppedCylinder st(c.a, c.a * (1.0 + 1e-5), c.c, c.d, kRho, kG);
   const auto modes = SteppedCylinder::rigid_modes(c.L);
   for (double omega : kOmegas) {
     const auto u = uni.coefficients(omega, modes), s = st.coefficients(omega, modes);
     INFO("omega = " << omega);
-    CHECK(max_rel_diff(s.added_mass, u.added_mass) < 2e-4);
-    CHECK(max_rel_diff(s.damping, u.damping) < 2e-4);
+    CHECK(max_rel_diff(s.added_mass, u.added_mass) < 5e-5);
+    CHECK(max_rel_diff(s.damping, u.damping) < 5e-5);
   }
   CHECK(max_rel_diff(st.low_frequency_limit(modes).added_mass, uni.low_frequency_limit(modes).added_mass) <
-        2e-4);
+        5e-5);
   CHECK(max_rel_diff(st.high_frequency_limit(modes).added_mass, uni.high_frequency_limit(modes).added_mass) <
-        2e-4);
+        3e-4);
 }
 
 TEST_CASE("stepped cylinder: truncation convergence N -> 2N", "[reference][hydro]") {
   // Reference: the same solver with N_I = 200 (N_II = N_I h/d). Tolerance 1e-3 relative on every entry of
-  // A and B between N_I = 100 and 200 (measured 2e-5; the roof-edge corner limits the rate).
+  // A and B between N_I = 100 and 200 (measured <= 7e-5 at finite omega; the roof-edge corner limits the
+  // rate; A(inf) converges like N^-2).
   SteppedCylinder::Options coarse, fine;
   coarse.region1_modes = 100;
   fine.region1_modes = 200;
@@ -241,7 +246,7 @@ TEST_CASE("stepped cylinder: truncation convergence N -> 2N", "[reference][hydro
 
 TEST_CASE("stepped cylinder: Green symmetry, energy flux, B >= 0", "[reference][hydro]") {
   // Reference: Green's second identity (A_12 = A_21, B_12 = B_21; the truncated matching satisfies it only
-  // approximately: tolerance 1e-5 of sqrt(X11 X22), measured <= 1e-6); far-field energy flux = near-field
+  // approximately: tolerance 1e-5 of sqrt(X11 X22), measured <= 1.1e-6); far-field energy flux = near-field
   // damping (tolerance 1e-5 relative on B_11, B_22, 1e-4 of sqrt(B11 B22) on B_12); B positive
   // semi-definite (one propagating mode: rank one, the far-field amplitudes alpha_1, alpha_2 in phase).
   const SteppedCylinder::Options defaults;
@@ -272,16 +277,16 @@ TEST_CASE("stepped cylinder: Green symmetry, energy flux, B >= 0", "[reference][
 
 TEST_CASE("stepped cylinder: low- and high-frequency limits", "[reference][hydro]") {
   // Reference: the same solver with the rigid-lid / zero-potential surface conditions and their own
-  // particular solutions. A(0.001 rad/s) -> A(0) within 1e-5 relative; at high frequency the gap to A(inf)
-  // halves as ka doubles (ratio 1.6..2.8) on a small geometry a = 1, b = 2, c = 1, d = 4 with N_I = 300.
+  // particular solutions. A(0.001 rad/s) -> A(0) within 1e-5 relative (measured 2.5e-6); at high frequency
+  // the gap to A(inf) halves as ka doubles (ratio 1.9..2.3, measured 2.07..2.11) on a small geometry a = 1, b
+  // = 2, c = 1, d = 4 (default N_I = 150; 300 changes the gaps by < 1e-3 of themselves), below 1 % at ka = 40
+  // (0.69 %).
   const SteppedCylinder draugen(kDraugen.a, kDraugen.b, kDraugen.c, kDraugen.d, kRho, kG);
   const auto modes = SteppedCylinder::rigid_modes(kDraugen.L);
   CHECK(max_rel_diff(draugen.coefficients(0.001, modes).added_mass,
                      draugen.low_frequency_limit(modes).added_mass) < 1e-5);
 
-  SteppedCylinder::Options many;
-  many.region1_modes = 300;
-  const SteppedCylinder small(1.0, 2.0, 1.0, 4.0, kRho, kG, many);
+  const SteppedCylinder small(1.0, 2.0, 1.0, 4.0, kRho, kG);
   const auto rigid = SteppedCylinder::rigid_modes(4.0);
   const Eigen::MatrixXd a_inf = small.high_frequency_limit(rigid).added_mass;
   double previous_gap = 0.0;
@@ -291,12 +296,12 @@ TEST_CASE("stepped cylinder: low- and high-frequency limits", "[reference][hydro
     INFO("ka = " << ka);
     CHECK(gap > 0.0);
     if (previous_gap > 0.0) {
-      CHECK(previous_gap / gap > 1.6);
-      CHECK(previous_gap / gap < 2.8);
+      CHECK(previous_gap / gap > 1.9);
+      CHECK(previous_gap / gap < 2.3);
     }
     previous_gap = gap;
   }
-  CHECK(previous_gap < 0.02 * a_inf(0, 0));
+  CHECK(previous_gap < 0.01 * a_inf(0, 0));
 }
 
 TEST_CASE("stepped cylinder: coefficients are bilinear in polynomial mode shapes", "[reference][hydro]") {

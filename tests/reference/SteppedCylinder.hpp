@@ -40,6 +40,10 @@
 //             = (1/d) [ \int_0^c W Z_i dz + \int_c^d d phi_p/dr(b, z) Z_i dz ].
 //   N_I + 2 N_II complex unknowns, one LU solve for all modes. The default N_II ~ N_I h/d keeps the ratio of
 //   the vertical wavelengths matched at the roof edge (b, c) (the 270-degree corner, phi_r ~ rho^{-1/3}).
+//   Measured convergence (rigid modes, 0.2..3 rad/s, Draugen-like and monopile cases): the default N_I = 150
+//   differs from N_I = 400 by <= 3e-5 in A and B (about 0.15 s per frequency); the zero-potential limit
+//   A(inf) converges only like N^-2 (the wall meets phi = 0 at the waterline): ~1e-4 at N_I = 150,
+//   use N_I >= 600 for ~1e-5.
 //
 // GENERALISED FORCE INTEGRAL (UniformCylinder.hpp): I_mn = b \int_0^c phi_I^n(b,z) W_m dz
 //   + a \int_c^d phi_II^n(a,z) W_m dz - W_m'(c) \int_a^b r^2 phi_II^n(r, c) dr, with the analytic radial

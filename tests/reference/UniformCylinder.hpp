@@ -163,7 +163,9 @@ std::complex<double> hankel1_derivative(double nu, double x);
 class UniformCylinder {
  public:
   struct Options {
-    int modes = 400;  ///< vertical modes including the propagating one (series converge like j^-5).
+    /// Vertical modes including the propagating one. The series converge like j^-5 at finite omega (N = 400:
+    /// ~3e-7 up to 3 rad/s in 250 m; N must exceed k d / pi well) and like N^-2 for A(inf) (6e-6 at 400).
+    int modes = 400;
   };
   UniformCylinder(double radius, double depth, double rho = 1025.0, double g = 9.81);
   UniformCylinder(double radius, double depth, double rho, double g, Options options);
