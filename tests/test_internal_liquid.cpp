@@ -282,11 +282,10 @@ TEST_CASE("classical sloshing mass of a translating upright circular tank (errat
     CHECK(mn == Approx(classical).epsilon(kRelTol));
     const double with_norm = dn * dn / (1025.0 * kPi * b->modes->kappa(n) * std::sqrt(b->modes->norm2(n)));
     CHECK(std::abs(with_norm / classical - 1.0) > 0.5);
-    if (n == 0)
-      std::printf(
-          "sloshing mass, r0 = %g m, h = %g m: m_1 = %.10e kg, classical %.10e kg (m_1/M_l = %.8f); "
-          "with ||f||: %.4e\n",
-          cyl.a, cyl.h, mn, classical, mn / ml, with_norm);
+    std::printf(
+        "sloshing mass, r0 = %g m, h = %g m, mode %d: m_n = %.10e kg, classical %.10e kg (m_n/M_l = %.8f, "
+        "rel. diff %.1e); with ||f||: %.4e kg m\n",
+        cyl.a, cyl.h, n + 1, mn, classical, mn / ml, mn / classical - 1, with_norm);
   }
 }
 

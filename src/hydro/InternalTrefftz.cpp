@@ -45,10 +45,32 @@
 //   int_0^r0 r J1(K r) I1(s r) dr = r0 [s J1(K r0) I1'(s r0) - K J1'(K r0) I1(s r0)] / (K^2 + s^2).
 //
 // Coupling (54), errata 5. D_kj = rho_l pi kappa_k int_0^r0 r f_k Omega_j(r, h1 + h) dr with f_k(r0) = 1
-// (the modes of SloshingModes, (63)); D is in kg/m. Together with E_B = rho_l pi diag(kappa_k ||f_k||^2)
-// (the Robin condition projected on f_k gives ||f_k||^2, not ||f_k||), a translating upright tank gives the
-// classical sloshing mass m_n = D_n1^2 / E_B,n = M_l 2 r0 tanh(alpha_n h/r0) / (alpha_n (alpha_n^2 - 1) h);
-// tests/test_internal_liquid.cpp checks it and shows that ||f|| fails it.
+// (the modes of SloshingModes, (63)); D is in kg/m. Evaluated on the lid it converges slowly, because the
+// lid meets the wall in a corner where the Trefftz solution is least accurate. We evaluate the same
+// quantity through Green's second identity with the mode Phi_k = f_k(r) cosh(K_k (z - h1)) / cosh(K_k h)
+// (harmonic, dPhi/dz = 0 on L2 and = kappa_k Phi on L0, kappa_k = K_k tanh(K_k h)) and dOmega/dz = 0 on L0:
+//   kappa_k int_L0 r f_k Omega_j dr = int_{L1+L2} r Phi_k dOmega_j/dn ds - int_L1 r Omega_j dPhi_k/dn ds.
+// The first term uses only the exact Neumann data of xi_j (it is the identity printed under (56b)); the
+// second is a smooth weighted wall integral of Omega_j and vanishes wherever the wall is an upright
+// cylinder of radius r0 (dPhi/dn = 0 there), so D is exact for any q1 in an upright shaft and converges
+// like the added mass otherwise (Draugen, |dD|/|D| from q1 = 40 to 80: 2.5e-6 this way, 4.5e-4 on the lid).
+// The lid form is kept as a diagnostic (coupling_lid_difference) and used if the modes are not the cosh
+// modes. Together with E_B = rho_l pi diag(kappa_k ||f_k||^2) (the Robin condition projected on
+// rho pi kappa_k r f_k gives ||f_k||^2, not ||f_k||), a translating upright tank gives the classical
+// sloshing mass m_n = D_n1^2 / E_B,n = M_l 2 r0 tanh(alpha_n h/r0) / (alpha_n (alpha_n^2 - 1) h);
+// tests/test_internal_liquid.cpp checks it to 1e-6 (measured 3e-14) and shows that ||f|| fails it.
+//
+// Convergence and its limit. Where the wall meets the bottom or the lid at a right angle the Neumann data
+// are incompatible unless xi' = 0 there (the wall asks d2Omega/dzdr = xi', the planes ask -xi'(h1) at the
+// bottom and 0 at the lid), so Omega has weak r^2 log r corner singularities and every function of (64)
+// has d2phi/dzdr = 0 on both planes: the wall data's cosine coefficients decay like k^-2 and the added mass
+// converges like q1^-3 (upright cylinder, rotation about the bottom: relative error 6.0e-7 at q1 = 40,
+// 7.8e-8 at 80). The highest Legendre degrees of (59), with a large slope at the free surface, converge
+// slowest (Draugen, xi59_15: 1e-3 of its diagonal at q1 = 40, 4e-5 at 80, 7e-7 at 120). A shaft much
+// wider below than at the top makes (65a) ill-conditioned (the narrow part sees I1(s_k r)/I1(s_k rho) ~
+// exp(-s_k (rho - r))): Draugen keeps full rank to q1 = 80 (condition 9e9), drops a direction from about
+// q1 = 120; a steep 10 -> 4 m taper over 8 m loses rank from q1 = 40 and stalls near 1e-6. Cost for
+// Draugen (Q = 25, Q_s = 6): 24 ms at q1 = 40, 83 ms at 80, 170 ms at 120 (one core).
 // -------------------------------------------------------------------------------------------------
 #include "hydro/InternalTrefftz.hpp"
 

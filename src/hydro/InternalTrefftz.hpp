@@ -6,7 +6,8 @@
 //   - the internal added mass of (56b), including the shaft-bottom moment term,
 //       A_ij = pi rho_l [ int R_i Omega_j(R_i, z) xi_i dz + xi_i'(h1) int_0^R0 r^2 Omega_j(r, h1) dr ],
 //     symmetrised (Green's second identity makes the exact form symmetric);
-//   - the sloshing coupling (54), D_kj = rho_l pi kappa_k int_0^r0 r f_k(r) Omega_j(r, h1 + h) dr.
+//   - the sloshing coupling (54), D_kj = rho_l pi kappa_k int_0^r0 r f_k(r) Omega_j(r, h1 + h) dr,
+//     evaluated through Green's second identity with the modes Phi_k (see lid_projections_green).
 // Normalisation (errata 4): phi_0 = r and phi_k = I1(s_k r) / I1(s_k rho) cos(s_k (z - h1)), k >= 1, with
 // rho = max R_i over the shaft, so |phi_k| <= 1 in the liquid; the Bessel ratios use exponentially scaled
 // functions (no overflow for any s_k r). InternalTrefftz.cpp opens with the derivation.
@@ -35,9 +36,9 @@ struct TrefftzDiagnostics {
 };
 
 /// The Trefftz solution (64)-(65) of the Neumann problem (44) for every basis function xi_j:
-///   Omega_j = xi_j'(h1) (2h)^-1 [(z - h1 - h)^2 r - r^3/4] + b_0j r + sum_k b_kj I1(s_k r)/I1(s_k rho)
-///   cos(s_k (z - h1)),
-/// s_k = pi k / h. Exact Neumann data on the bottom L2 and on the frozen lid L0; Galerkin on the wall L1.
+///   Omega_j = xi_j'(h1) (2h)^-1 [(z - h1 - h)^2 r - r^3/4] + b_0j r
+///             + sum_{k=1..q1} b_kj I1(s_k r) / I1(s_k rho) cos(s_k (z - h1)),   s_k = pi k / h. Exact
+///             Neumann data on the bottom L2 and on the frozen lid L0; Galerkin on the wall L1.
 class StokesJoukowskiTrefftz {
  public:
   /// q1 >= 0; quadrature_points Gauss points per piece of L1 (pieces at most h / q1 and
