@@ -12,7 +12,7 @@ namespace monotower {
 struct ModelOptions {
   std::string path;
   std::vector<std::string> sets;
-  std::string external = "strip", internal = "strip";  // becomes trefftz when the Trefftz stages land
+  std::string external = "trefftz", internal = "trefftz";
 
   void add_to(CLI::App* cmd) {
     cmd->add_option("model", path, "model file (TOML), e.g. models/draugen.toml")->required();

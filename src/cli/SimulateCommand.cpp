@@ -19,7 +19,7 @@ struct SimulateArgs {
   std::vector<std::string> sets;
   std::string output;
   bool csv = false;
-  std::string external = "strip", internal = "strip";
+  std::string external = "trefftz", internal = "trefftz";
 };
 
 int run_simulate(const SimulateArgs& a) {

@@ -21,6 +21,8 @@ EigenAnalysis::EigenAnalysis(const Model& model, AnalysisOptions options)
       structure_(assemble_structure(geometry_, basis_)) {
   internal_ = make_internal(geometry_, basis_, sloshing_, options_.internal);
   external_ = make_external(geometry_, basis_, options_.external);
+  if (options_.external == "trefftz" && model_.has_sea() && !model_.soil.rigid)
+    heave_ = std::make_unique<HeaveRadiation>(geometry_, HeaveOptions::from_model(model_));
 }
 
 Eigen::MatrixXd EigenAnalysis::mass_matrix(double omega) const {

@@ -10,6 +10,7 @@
 #include "basis/BeamBasis.hpp"
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/ExternalWater.hpp"
+#include "hydro/HeaveRadiation.hpp"
 #include "hydro/InternalLiquid.hpp"
 #include "model/Model.hpp"
 #include "sloshing/SloshingModes.hpp"
@@ -50,6 +51,8 @@ class EigenAnalysis {
   const StructuralMatrices& structure() const { return structure_; }
   const InternalLiquid& internal() const { return internal_; }
   const ExternalWater& external() const { return *external_; }
+  /// The heave radiation problem (Trefftz level with sea water and elastic soil), else nullptr.
+  const HeaveRadiation* heave() const { return heave_.get(); }
 
   /// M_B(sigma^2) = structural + internal + external added mass at omega.
   Eigen::MatrixXd mass_matrix(double omega) const;
@@ -77,6 +80,7 @@ class EigenAnalysis {
   StructuralMatrices structure_;
   InternalLiquid internal_;
   std::unique_ptr<ExternalWater> external_;
+  std::unique_ptr<HeaveRadiation> heave_;
 };
 
 }  // namespace monotower

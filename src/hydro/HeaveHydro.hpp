@@ -1,8 +1,8 @@
 #pragma once
-// Heave (vertical) hydrodynamics for the eigen and time-domain stages: A33(omega), B33(omega) of (35)-(41),
-// and the heave period T_c0 as the root of (40). Dispatches on the external level (strip: no heave
-// added mass, as the paper's strip model of [1]).
-#include <cmath>
+// Heave (vertical) hydrodynamics for the eigen and time-domain stages, dispatching on the external level:
+// "trefftz" uses HeaveRadiation (35)-(41); "strip" has no heave added mass or damping (the strip model
+// of the paper's reference [1] has none), so T_c0 = T0 there.
+#include "hydro/HeaveRadiation.hpp"
 
 namespace monotower {
 
@@ -13,12 +13,10 @@ struct HeaveCoefficients {
   double damping = 0;     // B33, kg/s
 };
 
+/// A33(omega), B33(omega); omega = +inf gives A33(inf).
 HeaveCoefficients heave_coefficients(const EigenAnalysis& analysis, double omega);
 
-struct HeavePeriod {
-  double period = std::nan("");            // T_c0, s
-  double added_mass_ratio = std::nan("");  // A33 / (M_p + M_b + M_l) at T_c0
-};
-HeavePeriod heave_period(const EigenAnalysis& analysis);
+/// T0 and T_c0 of (40) at the analysis' external level.
+HeavePeriod heave_eigen(const EigenAnalysis& analysis);
 
 }  // namespace monotower

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "hydro/HeaveHydro.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/Json.hpp"
 
@@ -19,8 +20,9 @@ EigenReport make_eigen_report(const EigenAnalysis& an, int modes) {
   if (an.sloshing().count() > 0) r.coupled = an.coupled_modes(modes);
   for (int k = 0; k < an.sloshing().count(); ++k) r.sloshing_periods.push_back(an.sloshing().period(k));
   r.heave_dry_period = an.heave_dry_period();
-  r.heave_period = std::nan("");
-  r.heave_added_mass_ratio = std::nan("");
+  const HeavePeriod hp = heave_eigen(an);
+  r.heave_period = hp.period;
+  r.heave_added_mass_ratio = hp.added_mass_ratio;
   r.beam_mass = an.geometry().beam_mass();
   r.liquid_mass = an.geometry().liquid_mass();
   r.top_mass = m.top_body.mass;

@@ -93,7 +93,7 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
   f.write("/eigen/frozen_periods", td.frozen_periods, "s",
           "eigenperiods of the matrices actually integrated");
   f.write("/eigen/retained_periods", td.retained_periods, "s", "frozen periods of the retained modes");
-  const HeavePeriod hp = heave_period(an);
+  const HeavePeriod hp = heave_eigen(an);
   f.write("/eigen/heave_period", std::vector<double>{hp.period}, "s", "heave period T_c0 of (40)");
   f.attribute("/eigen/frozen_periods", "frozen_omega", td.frozen_omega);
   // The pure-ODE state space x' = A x + B u, tip = C x (convolution radiation is not a pure ODE).

@@ -100,7 +100,8 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
   if (td.heave) {
     double a33 = 0;
     if (sim.radiation == "frozen") {
-      a33 = heave_coefficients(an, 2 * kPi / an.heave_dry_period()).added_mass;
+      const HeavePeriod hp = heave_eigen(an);
+      a33 = std::isfinite(hp.added_mass) ? hp.added_mass : 0.0;  // A33 at T_c0
     } else if (sim.radiation != "none") {
       a33 = heave_coefficients(an, std::numeric_limits<double>::infinity()).added_mass;
     }
