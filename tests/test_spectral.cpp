@@ -262,7 +262,11 @@ TEST_CASE("matrix_pencil: a 1200-s record at 20 Hz is decimated and fast", "[spe
     const std::vector<ModalEstimate> modes = matrix_pencil(x, kDt, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CAPTURE(seconds);
-    CHECK(seconds < 1.0);
+#ifdef NDEBUG
+    CHECK(seconds < 1.0);  // optimised build (Release defines NDEBUG)
+#else
+    CHECK(seconds < 10.0);  // -O0 with Eigen's assertions: measured ~1 s
+#endif
     REQUIRE(modes.size() == kDamped.size());
     for (const Mode& m : kDamped) {
       const ModalEstimate& e = nearest(modes, m.frequency);

@@ -23,16 +23,16 @@
 //   1. Hankel matrix Y (N-L) x (L+1), Y_jk = x_{j+k}, pencil parameter L = N/3 (Hua & Sarkar: N/3..N/2
 //      is least sensitive to noise).
 //   2. Right singular vectors of Y: a full BDCSVD when Y has <= 400 columns (N <~ 1200); otherwise a
-//   randomised range finder
-//      with two power iterations (Halko, Martinsson & Tropp, SIAM Review 53, 217-288, 2011), Y applied
-//      by FFT correlation (O(N log N) per vector, Y never formed), which returns the leading singular
-//      triplets to rounding when the signal rank is below the sketch size (max_order + 10).
+//      randomised range finder with two power iterations (Halko, Martinsson & Tropp, SIAM Review 53,
+//      217-288, 2011), Y applied by FFT correlation (O(N log N) per vector, Y never formed), which
+//      returns the leading singular triplets to rounding when the signal rank is below the sketch
+//      size (max_order + 10, or order + 10).
 //      Model order M = `order`, or the number of singular values above both
 //      singular_value_threshold x sigma_1 and noise_floor_factor x (the last singular value of the
 //      sketch, which lies in the noise), at most max_order. Noise-free records stop at the threshold;
 //      with noise the floor keeps the noise subspace out.
 //   3. V1, V2 = the M leading right singular vectors without their last / first row;
-//      z_i = eigenvalues of pinv(V1) V2 (M x M, EigenSolver), s_i = ln(z_i) / dt.
+//      z_i = eigenvalues of pinv(V1) V2 (M x M, EigenSolver), s_i = ln(z_i) / (D dt).
 //   4. Complex amplitudes h_i by linear least squares of x_n = sum_i h_i z_i^n (in real form) on the
 //      original samples of the analysed span; A_i = 2 |h_i|, phi_i = arg h_i. Poles with
 //      |zeta| > max_damping_ratio and real poles faster than 1 / record are dropped as noise; a static
@@ -56,7 +56,7 @@ struct PencilOptions {
   double singular_value_threshold = 1e-8;  ///< relative to the largest singular value (order == 0)
   double noise_floor_factor = 3.0;         ///< order == 0: also above this x the noise floor; 0: off
   int max_order = 20;                      ///< upper bound on M when chosen from singular values
-  std::size_t max_samples = 4000;          ///< longer records are decimated, then truncated
+  std::size_t max_samples = 4000;          ///< longer: decimated (max_frequency > 0), then truncated
   double max_frequency = 0.0;              ///< Hz, highest frequency of interest; 0: Nyquist, no decimation
   double max_damping_ratio = 0.5;          ///< poles with |zeta| above are noise: not fitted, not reported
 };
