@@ -324,7 +324,7 @@ TEST_CASE("energy drift of the undamped system over 1000 s", "[integrator][energ
 
 // Reference: exact modal solution with Rayleigh damping C = a M + b K (zeta_k = (a/w_k + b w_k)/2)
 // and a harmonic load F sin(Om t), Om = 2.7 rad/s (transient + steady state per mode).
-// Tolerance: max|dq|/max|q| < 1e-6 (BDF, IDA; rtol 1e-10, 40 s). Energy balance
+// Tolerance: max|dq|/max|q| < 1e-6 (BDF, Adams + Newton, IDA; rtol 1e-10, 40 s). Energy balance
 // T + V + D = E0 + W from the samples (dt 1 ms, trapezoid): relative residual < 1e-5.
 TEST_CASE("Rayleigh-damped forced system matches the exact solution; energy balance closes", "[integrator]") {
   constexpr double kRelTol = 1e-6, kBalanceTol = 1e-5;
@@ -345,8 +345,10 @@ TEST_CASE("Rayleigh-damped forced system matches the exact solution; energy bala
   o.atol = 1e-12;
   o.duration = 40.0;
   o.sample_interval = 0.001;
-  for (Method m : {Method::CvodeBdf, Method::Ida}) {
+  for (int variant = 0; variant < 3; ++variant) {
+    const Method m = variant == 0 ? Method::CvodeBdf : variant == 1 ? Method::CvodeAdams : Method::Ida;
     o.method = m;
+    o.adams_newton = true;  // the fixed-point Adams is exercised by the undamped tests
     EnergyBalance eb(sys.M, sys.K, sys.C);
     double worst = 0.0;
     const IntegrationResult r = integrate(sys, q0, v0, o, [&](const Sample& smp) {
@@ -390,6 +392,7 @@ TEST_CASE("retardation kernel of an analytic damped-mode pair; Kramers-Kronig ro
   CHECK(k.truncation().ok());
   CHECK(k.truncation().r_omega < 1e-3);
   CHECK(k.truncation().r_t < 1e-3);
+  CHECK(k.truncation().r_nyquist < 1e-3);  // pi / 0.02 s = 157 rad/s > w_max: nothing aliased
   double err = 0.0, kmax = 0.0;
   const auto t = k.times();
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -433,6 +436,20 @@ TEST_CASE("kernel truncation checks refuse or warn", "[kernel]") {
   const auto k = RetardationKernel::from_damping(w, B, o);
   CHECK(!k.truncation().ok());
   CHECK(k.truncation().r_omega > 1e-3);
+  // Samples every 3 s (Nyquist 1.05 rad/s) cannot hold the 2.2-rad/s mode: warned, not refused.
+  std::vector<double> wf;
+  std::vector<MatrixXd> Bf;
+  for (int i = 0; i <= 3000; ++i) {
+    wf.push_back(0.01 * i);
+    Bf.push_back(B_exact(wf.back()));
+  }
+  KernelOptions coarse;
+  coarse.dt = 3.0;
+  coarse.t_trunc = 60.0;
+  const auto kc = RetardationKernel::from_damping(wf, Bf, coarse);
+  CHECK(kc.truncation().r_nyquist > 1e-3);
+  REQUIRE(kc.truncation().warnings.size() == 1);
+  CHECK(kc.truncation().warnings[0].find("Nyquist") != std::string::npos);
   // A kernel cut at 5 s has not decayed: r_t
   std::vector<MatrixXd> samples;
   for (int i = 0; i <= 100; ++i) samples.push_back(K_exact(0.05 * i));
@@ -511,7 +528,7 @@ TEST_CASE("state-space fit of the full 2x2 kernel: order, poles, stability, pass
 // Reference: the exact response z(t) = e^{Zt} z0 of the 3-DOF system augmented with the EXACT
 // realisation of the analytic kernel (matrix exponential, computed here). Tolerances:
 // convolution and fitted state space each within 1 % of it and of each other (max|dq|/max|q|,
-// 60 s free decay, BDF rtol 1e-8); IDA with convolution likewise; the convolution history holds
+// 60 s free decay, BDF rtol 1e-8); IDA with either likewise; the convolution history holds
 // exactly the accepted steps (steps + 1 points); the state-space first-order form has the
 // eigenvalues of Z within 1e-3.
 TEST_CASE("radiation: convolution and state space agree with the exact augmented system", "[radiation]") {
@@ -544,12 +561,15 @@ TEST_CASE("radiation: convolution and state space agree with the exact augmented
   const auto t2 = std::chrono::steady_clock::now();
   o.method = Method::Ida;
   const IntegrationResult ri = integrate(conv, c.q0, c.v0, o);
-  INFO(rc.message << "\n" << rs.message << "\n" << ri.message);
+  const IntegrationResult ris = integrate(sss, c.q0, c.v0, o);
+  INFO(rc.message << "\n" << rs.message << "\n" << ri.message << "\n" << ris.message);
   REQUIRE(rc.ok);
   REQUIRE(rs.ok);
   REQUIRE(ri.ok);
+  REQUIRE(ris.ok);
   const double ec = history_error(rc.samples, ref), es = history_error(rs.samples, ref);
   const double ei = history_error(ri.samples, ref), d = history_difference(rc.samples, rs.samples);
+  const double eis = history_error(ris.samples, ref);
   // how much radiation matters: the response without it
   LinearSystem none = conv;
   none.radiation = Radiation{};
@@ -560,10 +580,11 @@ TEST_CASE("radiation: convolution and state space agree with the exact augmented
        << ec << " (" << std::chrono::duration<double>(t1 - t0).count() << " s; " << rc.stats.describe()
        << "), state space " << es << " (" << std::chrono::duration<double>(t2 - t1).count() << " s; "
        << rs.stats.describe() << "), IDA+convolution " << ei << " (" << ri.stats.describe()
-       << "), conv vs ss " << d << "; without radiation " << en);
+       << "), conv vs ss " << d << ", IDA+state space " << eis << "; without radiation " << en);
   CHECK(ec < kRelTol);
   CHECK(es < kRelTol);
   CHECK(ei < kRelTol);
+  CHECK(eis < kRelTol);
   CHECK(d < kRelTol);
   CHECK(en > 0.3);  // radiation is not negligible in this case
   CHECK(rc.stats.history_points == static_cast<std::size_t>(rc.stats.steps) + 1);

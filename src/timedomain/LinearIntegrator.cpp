@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <sundials/sundials_context.hpp>
 #include <type_traits>
 
@@ -354,6 +355,67 @@ struct Sink {
   }
 };
 
+// ---- The one-step loop shared by CVODE and IDA ---------------------------------------------------
+struct Stepper {
+  const char* name = "";
+  const char* callback = "";
+  std::function<int(double&)> step;                  // one internal step; t = the new time
+  std::function<const double*()> state;              // y at the last step
+  std::function<bool(double, std::string&)> sample;  // dense output at a sample time
+  std::function<std::string(int)> flag;
+};
+
+/// Steps to o.duration in one-step mode: after each accepted step the convolution history is
+/// appended, then every sample time passed is interpolated. Failures end the loop with ok = false;
+/// nothing is thrown, so the samples so far survive.
+void drive(Assembled& a, const IntegratorSettings& o, const std::vector<double>& ts, IntegrationResult& res,
+           const std::string& sun_msg, const Stepper& s) {
+  std::size_t next = 1;
+  double t = 0.0;
+  long steps = 0;
+  res.ok = true;
+  try {
+    while (next < ts.size()) {
+      if (steps >= o.max_steps) {
+        res.ok = false;
+        res.message = fmt::format("{} stopped: max_steps = {} steps taken at t = {} s before the end ({} s)",
+                                  s.name, o.max_steps, t, o.duration);
+        return;
+      }
+      const int flag = s.step(t);
+      if (flag < 0) {
+        res.ok = false;
+        res.message = fmt::format("{} failed after t = {} s: {} ({}){}{}", s.name, res.last_good_time,
+                                  s.flag(flag), flag, sun_msg.empty() ? "" : ": " + sun_msg,
+                                  a.error.empty() ? "" : "; cause: " + a.error);
+        return;
+      }
+      ++steps;
+      a.accept(t, s.state());  // the history gets accepted steps only
+      for (std::string err; next < ts.size() && ts[next] <= t; ++next)
+        if (!s.sample(ts[next], err)) {
+          res.ok = false;
+          res.message = err;
+          return;
+        }
+      res.last_good_time = t;
+      if (!a.error.empty()) {  // a callback failed at a trial time and the solver only shrank the step
+        res.ok = false;
+        res.message = fmt::format(
+            "{} stopped after t = {} s: the {} failed at a trial time ({}); the solver reduced the step "
+            "instead "
+            "of stopping (return flag {})",
+            s.name, t, s.callback, a.error, s.flag(flag));
+        return;
+      }
+    }
+    res.message = fmt::format("{} reached t = {} s", s.name, t);
+  } catch (const std::exception& e) {  // e.g. a load that fails at a sample time
+    res.ok = false;
+    res.message = fmt::format("{} stopped after t = {} s: {}", s.name, res.last_good_time, e.what());
+  }
+}
+
 // ---- CVODE driver --------------------------------------------------------------------------------
 void run_cvode(const LinearSystem& sys, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
                const IntegratorSettings& o, Sink& sink) {
@@ -400,54 +462,23 @@ void run_cvode(const LinearSystem& sys, const Eigen::VectorXd& q0, const Eigen::
     res.message = sink.failure;
     return;
   }
-  std::size_t next = 1;
-  double t = 0.0;
-  long steps = 0;
-  res.ok = true;
-  while (next < ts.size()) {
-    if (steps >= o.max_steps) {
-      res.ok = false;
-      res.message = fmt::format("CVODE stopped: max_steps = {} steps taken at t = {} s before the end ({} s)",
-                                o.max_steps, t, o.duration);
-      break;
+  Stepper st_ops;
+  st_ops.name = adams ? "CVODE Adams" : "CVODE BDF";
+  st_ops.callback = "right-hand side";
+  st_ops.step = [&](double& t) { return CVode(cv, o.duration, y.get(), &t, CV_ONE_STEP); };
+  st_ops.state = [&]() -> const double* { return ym.data(); };
+  st_ops.sample = [&](double ts_, std::string& err) -> bool {
+    const int f = CVodeGetDky(cv, ts_, 0, ytmp.get());
+    if (f < 0) {
+      err = fmt::format("CVodeGetDky at t = {} s: {}", ts_, flag_name(f, false));
+      return false;
     }
-    const int flag = CVode(cv, o.duration, y.get(), &t, CV_ONE_STEP);
-    if (flag < 0) {
-      res.ok = false;
-      res.message = fmt::format("CVODE failed after t = {} s: {} ({}){}{}", res.last_good_time,
-                                flag_name(flag, false), flag, sun_msg.empty() ? "" : ": " + sun_msg,
-                                a.error.empty() ? "" : "; cause: " + a.error);
-      break;
-    }
-    ++steps;
-    a.accept(t, ym.data());  // the history gets accepted steps only
-    while (next < ts.size() && ts[next] <= t) {
-      const int f = CVodeGetDky(cv, ts[next], 0, ytmp.get());
-      if (f < 0) {
-        res.ok = false;
-        res.message = fmt::format("CVodeGetDky at t = {} s: {}", ts[next], flag_name(f, false));
-        break;
-      }
-      if (!sink.put(a.sample(ts[next], ytm.data(), nullptr))) {
-        res.ok = false;
-        res.message = sink.failure;
-        break;
-      }
-      ++next;
-    }
-    if (!res.ok) break;
-    res.last_good_time = t;
-    if (!a.error.empty()) {  // a callback failed at a trial time and the solver only shrank the step
-      res.ok = false;
-      res.message = fmt::format(
-          "CVODE stopped after t = {} s: the right-hand side failed at a trial time ({}); the solver reduced "
-          "the "
-          "step instead of stopping (return flag {})",
-          t, a.error, flag_name(flag, false));
-      break;
-    }
-  }
-  if (res.ok) res.message = fmt::format("CVODE {} reached t = {} s", adams ? "Adams" : "BDF", t);
+    if (sink.put(a.sample(ts_, ytm.data(), nullptr))) return true;
+    err = sink.failure;
+    return false;
+  };
+  st_ops.flag = [](int f) { return flag_name(f, false); };
+  drive(a, o, ts, res, sun_msg, st_ops);
   SolverStats& st = res.stats;
   CVodeGetNumSteps(cv, &st.steps);
   CVodeGetNumRhsEvals(cv, &st.rhs_evals);
@@ -511,54 +542,24 @@ void run_ida(const LinearSystem& sys, const Eigen::VectorXd& q0, const Eigen::Ve
     res.message = sink.failure;
     return;
   }
-  std::size_t next = 1;
-  double t = 0.0;
-  long steps = 0;
-  res.ok = true;
-  while (next < ts.size()) {
-    if (steps >= o.max_steps) {
-      res.ok = false;
-      res.message = fmt::format("IDA stopped: max_steps = {} steps taken at t = {} s before the end ({} s)",
-                                o.max_steps, t, o.duration);
-      break;
+  Stepper st_ops;
+  st_ops.name = "IDA";
+  st_ops.callback = "residual";
+  st_ops.step = [&](double& t) { return IDASolve(ida, o.duration, &t, y.get(), yp.get(), IDA_ONE_STEP); };
+  st_ops.state = [&]() -> const double* { return ym.data(); };
+  st_ops.sample = [&](double ts_, std::string& err) -> bool {
+    int f = IDAGetDky(ida, ts_, 0, ytmp.get());
+    if (f >= 0) f = IDAGetDky(ida, ts_, 1, yptmp.get());
+    if (f < 0) {
+      err = fmt::format("IDAGetDky at t = {} s: {}", ts_, flag_name(f, true));
+      return false;
     }
-    const int flag = IDASolve(ida, o.duration, &t, y.get(), yp.get(), IDA_ONE_STEP);
-    if (flag < 0) {
-      res.ok = false;
-      res.message = fmt::format("IDA failed after t = {} s: {} ({}){}{}", res.last_good_time,
-                                flag_name(flag, true), flag, sun_msg.empty() ? "" : ": " + sun_msg,
-                                a.error.empty() ? "" : "; cause: " + a.error);
-      break;
-    }
-    ++steps;
-    a.accept(t, ym.data());  // the history gets accepted steps only
-    while (next < ts.size() && ts[next] <= t) {
-      int f = IDAGetDky(ida, ts[next], 0, ytmp.get());
-      if (f >= 0) f = IDAGetDky(ida, ts[next], 1, yptmp.get());
-      if (f < 0) {
-        res.ok = false;
-        res.message = fmt::format("IDAGetDky at t = {} s: {}", ts[next], flag_name(f, true));
-        break;
-      }
-      if (!sink.put(a.sample(ts[next], ytm.data(), yptm.data()))) {
-        res.ok = false;
-        res.message = sink.failure;
-        break;
-      }
-      ++next;
-    }
-    if (!res.ok) break;
-    res.last_good_time = t;
-    if (!a.error.empty()) {  // a callback failed at a trial time and the solver only shrank the step
-      res.ok = false;
-      res.message = fmt::format(
-          "IDA stopped after t = {} s: the residual failed at a trial time ({}); the solver reduced the "
-          "step instead of stopping (return flag {})",
-          t, a.error, flag_name(flag, true));
-      break;
-    }
-  }
-  if (res.ok) res.message = fmt::format("IDA reached t = {} s", t);
+    if (sink.put(a.sample(ts_, ytm.data(), yptm.data()))) return true;
+    err = sink.failure;
+    return false;
+  };
+  st_ops.flag = [](int f) { return flag_name(f, true); };
+  drive(a, o, ts, res, sun_msg, st_ops);
   SolverStats& st = res.stats;
   IDAGetNumSteps(ida, &st.steps);
   IDAGetNumResEvals(ida, &st.rhs_evals);

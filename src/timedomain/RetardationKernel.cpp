@@ -106,7 +106,22 @@ RetardationKernel RetardationKernel::from_damping(const std::vector<double>& ome
     k.samples_.emplace_back(Eigen::Map<const Eigen::MatrixXd>(acc.data(), m, m));
   }
   k.report_.r_omega = Bf.row(nw - 1).norm() / std::max(bmax, std::numeric_limits<double>::min());
+  // Share of the damping above the Nyquist frequency of the samples (trapezoid on |B|).
+  const double wn = kPi / options.dt;
+  double total = 0.0, above = 0.0;
+  for (std::size_t i = 0; i + 1 < nw; ++i) {
+    const double part = 0.5 * (omega[i + 1] - omega[i]) * (Bf.row(i).norm() + Bf.row(i + 1).norm());
+    total += part;
+    if (omega[i] >= wn) above += part;
+  }
+  k.report_.r_nyquist = total > 0.0 ? above / total : 0.0;
   k.finish(options);
+  if (k.report_.r_nyquist >= options.max_ratio)
+    k.report_.warnings.push_back(
+        fmt::format("warning: retardation kernel: {:.3g} of int |B| dw lies above the Nyquist frequency "
+                    "pi/dt = {:.4g} rad/s "
+                    "of the kernel samples (aliased); reduce dt",
+                    k.report_.r_nyquist, wn));
   return k;
 }
 
@@ -126,6 +141,7 @@ RetardationKernel RetardationKernel::from_samples(double dt, std::vector<Eigen::
   k.dt_ = dt;
   k.samples_ = std::move(samples);
   k.report_.r_omega = -1.0;
+  k.report_.r_nyquist = -1.0;
   k.finish(options);
   return k;
 }

@@ -37,6 +37,9 @@ struct KernelOptions {
 struct TruncationReport {
   double r_omega = 0.0;  ///< |B(w_max)| / max |B(w)|  (-1 when built from samples)
   double r_t = 0.0;      ///< |K(t_trunc)| / max |K(t)|
+  /// int_{pi/dt}^{w_max} |B| dw / int_0^{w_max} |B| dw: damping the samples cannot resolve (aliased).
+  /// A value >= limit is always a warning (never an error); -1 when built from samples.
+  double r_nyquist = 0.0;
   double limit = 1e-3;
   std::vector<std::string> warnings;
   bool ok() const { return warnings.empty(); }
