@@ -49,14 +49,18 @@ EigenPairs solve_symmetric_definite(const Eigen::MatrixXd& A, const Eigen::Matri
   // lambda_max / lambda for the low modes).
   bool a_definite = true;
   for (Eigen::Index i = 0; i < n; ++i) a_definite = a_definite && A(i, i) > 0;
-  if (a_definite && reduce(B, A, jacobi(A, "stiffness matrix M_A"), mu, X) && mu.minCoeff() > 0) {
+  if (a_definite && reduce(B, A, jacobi(A, "stiffness matrix M_A"), mu, X)) {
+    // A is positive definite, so every true mu is > 0; a mu at round-off level (the stiffest modes of a
+    // nearly dependent basis) is floored there: lambda = 1 / (eps mu_max), an effectively infinite frequency.
+    const double floor = 1e-15 * std::max(mu.maxCoeff(), 1e-300);
     out.values.resize(n);
     out.vectors.resize(n, n);
     for (Eigen::Index k = 0; k < n; ++k) {
       const Eigen::Index j = n - 1 - k;  // descending mu = ascending lambda
-      out.values[k] = 1.0 / mu[j];
+      out.values[k] = 1.0 / std::max(mu[j], floor);
       const Eigen::VectorXd x = X.col(j);
-      out.vectors.col(k) = x / std::sqrt(x.dot(B * x));  // B-orthonormal
+      const double norm = x.dot(B * x);
+      out.vectors.col(k) = norm > 0 ? Eigen::VectorXd(x / std::sqrt(norm)) : x;  // B-orthonormal
     }
     return out;
   }
