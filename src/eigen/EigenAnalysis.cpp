@@ -10,7 +10,28 @@
 namespace monotower {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// Mode k of a generalised eigenproblem whose matrices depend on omega, iterated on its own sigma^2 until
+// the period changes by less than `tolerance` relative (eqs. 57, 58 are nonlinear in sigma^2 through the
+// external added mass). `solve(omega)` gives the eigenpairs at the matrices of that omega.
+template <class Solve>
+int iterate_mode(int k, bool dependent, const AnalysisOptions& o, const char* what, const Solve& solve,
+                 double& lam, Eigen::VectorXd& x) {
+  if (!dependent) return 0;
+  double period = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    EigenPairs p = solve(std::sqrt(std::max(lam, 1e-12)));
+    lam = p.values[k];
+    x = p.vectors.col(k);
+    const double next = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
+    if (std::abs(next - period) <= o.tolerance * next) return it;
+    period = next;
+  }
+  throw NumericalError(std::string(what) + " mode " + std::to_string(k + 1) +
+                       ": the sigma^2 iteration did not converge in " + std::to_string(o.max_iterations) +
+                       " iterations");
 }
+}  // namespace
 
 EigenAnalysis::EigenAnalysis(const Model& model, AnalysisOptions options)
     : model_(model),
@@ -67,24 +88,9 @@ std::vector<Mode> EigenAnalysis::structural_modes(int count) const {
   for (int k = 0; k < count; ++k) {
     double lam = first.values[k];
     Eigen::VectorXd b = first.vectors.col(k);
-    int it = 0;
-    if (dependent) {
-      double period = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
-      for (it = 1; it <= options_.max_iterations; ++it) {
-        EigenPairs p =
-            solve_symmetric_definite(structure_.stiffness, mass_matrix(std::sqrt(std::max(lam, 1e-12))));
-        lam = p.values[k];
-        b = p.vectors.col(k);
-        const double next = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
-        if (std::abs(next - period) <= options_.tolerance * next) break;
-        period = next;
-      }
-      if (it > options_.max_iterations)
-        throw NumericalError("structural mode " + std::to_string(k + 1) +
-                             ": the sigma^2 iteration of (57) did not "
-                             "converge in " +
-                             std::to_string(options_.max_iterations) + " iterations");
-    }
+    const int it = iterate_mode(
+        k, dependent, options_, "structural (57)",
+        [&](double w) { return solve_symmetric_definite(structure_.stiffness, mass_matrix(w)); }, lam, b);
     modes.push_back(finish_mode(b, Eigen::VectorXd(), lam, it));
   }
   return modes;
@@ -114,24 +120,13 @@ std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
   for (int k = 0; k < count; ++k) {
     double lam = first.values[k];
     Eigen::VectorXd x = first.vectors.col(k);
-    int it = 0;
-    if (dependent) {
-      double period = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
-      for (it = 1; it <= options_.max_iterations; ++it) {
-        assemble(std::sqrt(std::max(lam, 1e-12)), A, B);
-        EigenPairs p = solve_symmetric_definite(A, B);
-        lam = p.values[k];
-        x = p.vectors.col(k);
-        const double next = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
-        if (std::abs(next - period) <= options_.tolerance * next) break;
-        period = next;
-      }
-      if (it > options_.max_iterations)
-        throw NumericalError("coupled mode " + std::to_string(k + 1) +
-                             ": the sigma^2 iteration of (58) did not "
-                             "converge in " +
-                             std::to_string(options_.max_iterations) + " iterations");
-    }
+    const int it = iterate_mode(
+        k, dependent, options_, "coupled (58)",
+        [&](double w) {
+          assemble(w, A, B);
+          return solve_symmetric_definite(A, B);
+        },
+        lam, x);
     assemble(std::sqrt(std::max(lam, 1e-12)), A, B);
     Mode m = finish_mode(x.head(q), x.tail(qs), lam, it);
     // Kinetic-energy share of the sloshing block: x^T B x split into structure, sloshing and coupling;
