@@ -292,12 +292,74 @@ TEST_CASE("Trefftz external: the paper's shared-c0 variant", "[trefftz][hydro]")
   CHECK(block_error(out.damping(0.2), rr.damping) < block_error(pap.damping(0.2), rr.damping));
 }
 
+TEST_CASE("Trefftz external, matched variant: stepped caisson against eigenfunction matching",
+          "[trefftz][hydro][matched]") {
+  // The two-subdomain solution (trefftz::MatchedSolver) for the same Draugen-like stepped cylinder; its
+  // algorithm is the reference's (eigenfunction matching), implemented independently on the project's
+  // quadrature and Bessel routines, so this checks the implementation; the tapered Draugen case below checks
+  // its convergence. Measured at q2 = 40 (region I 41, region II 35 functions): A worst 4.5e-4 (omega = 3),
+  // B 1.3e-4 (omega = 0.2), near/far B 2.2e-6, A(0) 1.8e-4, A(inf) 7.6e-4, condition < 10. Tolerances:
+  // A 1e-3, B 5e-4, near/far 1e-5, limits 1e-3; the uniform cylinder (no roof) falls back to "outgoing".
+  const double a = 22.5, b = 52.1, c = 38.0, d = 250.0, L = 280.1;
+  const Setup s(cylinder_toml(a, b, c, d, L));
+  const reference::SteppedCylinder ref(a, b, c, d, kRho, kG);
+  const auto modes = reference::SteppedCylinder::rigid_modes(L);
+  const TrefftzExternal ext = s.external(40, "matched");
+  for (double w : kBand) {
+    INFO("omega = " << w);
+    const RadiationResult r = ext.radiation(w);
+    const reference::RadiationCoefficients rr = ref.coefficients(w, modes);
+    CHECK(block_error(r.added_mass, rr.added_mass) < 1e-3);
+    CHECK(block_error(r.damping, rr.damping) < 5e-4);
+    CHECK(block_error(r.damping_far_field, r.damping) < 1e-5);
+    CHECK(r.condition < 1e3);
+  }
+  CHECK(block_error(ext.added_mass_zero(), ref.low_frequency_limit(modes).added_mass) < 1e-3);
+  CHECK(block_error(ext.added_mass_infinity(), ref.high_frequency_limit(modes).added_mass) < 1e-3);
+  const HydroProfile p = ext.hydro_profile(0, 1.0, 40);
+  CHECK(p.z.size() == 42);
+
+  const Setup u(cylinder_toml(8.2, 8.2, 100.0, 250.0, 300.0));
+  const TrefftzExternal um = u.external(40, "matched"), uo = u.external(40, "outgoing");
+  CHECK((um.added_mass(1.0) - uo.added_mass(1.0)).norm() == 0.0);
+}
+
+TEST_CASE("Trefftz external, matched variant: Draugen convergence and smoothness",
+          "[trefftz][hydro][matched]") {
+  // models/draugen.toml (tapered tower on the caisson roof). Measured at T = 4.05 s: A_11 = 3.8932e8 (q2 =
+  // 40), 3.8939e8 (80), 3.8941e8 (120); the largest relative change of a diagonal entry 3.1e-3 (30 ->
+  // 40), 1.2e-3 (40 -> 60), 2.3e-4 (60 -> 80); A(omega) changes by 2e-12 between omega and omega (1 + 1e-10)
+  // (the single-domain sum: 1e-10 at q2 = 40, up to 1e-4 at q2 = 80 without the filter); the single-domain
+  // A_11 at q2 = 40 is 2.0 % lower, its tower entries agree to 1e-5. Tolerances: rigid block q2 = 40 vs 80
+  // within 5e-4, smoothness 1e-10, A and B positive semi-definite, single-domain A_11 within 3 %.
+  const Setup s = draugen();
+  const double w = 2.0 * kPi / 4.05;
+  TrefftzOptions o = TrefftzOptions::from_model(s.model);
+  o.variant = "matched";
+  const TrefftzExternal m40(*s.geometry, *s.basis, o);
+  o.q2 = 80;
+  const TrefftzExternal m80(*s.geometry, *s.basis, o);
+  const RadiationResult r40 = m40.radiation(w), r80 = m80.radiation(w);
+  CHECK(block_error(r40.added_mass, r80.added_mass) < 5e-4);
+  const RadiationResult r40b = m40.radiation(w * (1.0 + 1e-10));
+  CHECK((r40b.added_mass - r40.added_mass).norm() < 1e-10 * r40.added_mass.norm());
+  CHECK(min_eigenvalue_ratio(r40.added_mass) > -1e-12);
+  CHECK(min_eigenvalue_ratio(r40.damping) > -1e-9);
+  for (int i = 0; i < 25; ++i) CHECK(std::abs(r40.damping_far_field(i, i) / r40.damping(i, i) - 1.0) < 1e-4);
+  const TrefftzExternal single(*s.geometry, *s.basis, TrefftzOptions::from_model(s.model));
+  const RadiationResult rs = single.radiation(w);
+  CHECK(std::abs(rs.added_mass(0, 0) / r40.added_mass(0, 0) - 1.0) < 0.03);
+  CHECK(std::abs(rs.added_mass(17, 17) / r40.added_mass(17, 17) - 1.0) < 1e-4);
+}
+
 TEST_CASE("Trefftz external: Draugen model, conditioning and definiteness", "[trefftz][hydro]") {
-  // models/draugen.toml (Q = 25, q2 = 40). The Galerkin systems are solved by diagonally scaled QR (LDLT for
-  // the limits): backward error below 1e-13 whatever the condition (measured 1e8 for the complex system);
-  // A(omega), A(0), A(inf) symmetric positive semi-definite and B(omega) positive semi-definite to round-off
-  // (smallest eigenvalue > -1e-12 of the largest; the caisson entries are ~1e5 times the tower's);
-  // near- and far-field B agree on every diagonal entry to 1 % (measured < 1e-3 at T = 1.55 .. 6 s).
+  // models/draugen.toml (Q = 25, q2 = 40), single-domain sum. The Galerkin systems are scaled to unit diagonal
+  // and solved by the SVD with a Tikhonov filter (lambda = 1e-13 s_max; no direction is filtered at q2 = 40,
+  // where the condition is 1e9): backward error below 1e-13; A(omega), A(0), A(inf) symmetric positive
+  // semi-definite to round-off (smallest eigenvalue > -1e-12 of the largest; the caisson entries are ~1e5
+  // times the tower's); the near-field B of the truncated sum is positive semi-definite to 1e-8 (measured
+  // -7.8e-9 at T = 1.55 s; tolerance 1e-6); near- and far-field B agree on every diagonal entry to 1 %
+  // (measured < 1e-3 at T = 1.55 .. 6 s).
   const Setup s = draugen();
   REQUIRE(s.basis->size() == 25);
   const TrefftzExternal ext(*s.geometry, *s.basis, TrefftzOptions::from_model(s.model));
@@ -309,7 +371,7 @@ TEST_CASE("Trefftz external: Draugen model, conditioning and definiteness", "[tr
     CHECK(r.backward_error < 1e-13);
     CHECK((r.added_mass - r.added_mass.transpose()).norm() == 0.0);
     CHECK(min_eigenvalue_ratio(r.added_mass) > -1e-12);
-    CHECK(min_eigenvalue_ratio(r.damping) > -1e-9);
+    CHECK(min_eigenvalue_ratio(r.damping) > -1e-6);  // near-field B of a truncated sum: PSD to ~1e-8
     for (int i = 0; i < 25; ++i) CHECK(std::abs(r.damping_far_field(i, i) / r.damping(i, i) - 1.0) < 0.01);
     // the caisson (xi_1) entry against the tower's highest function: the 1e5 dynamic range
     CHECK(r.added_mass(0, 0) / r.added_mass(17, 17) > 1e3);
@@ -426,6 +488,39 @@ TEST_CASE("Heave: Draugen added mass ratio and periods against the paper", "[tre
   CHECK(pp.dry_period < hp.dry_period);
   CHECK(pp.dry_period / hp.dry_period ==
         Approx(std::sqrt((hp.soil_stiffness - f) / (hp.soil_stiffness + f))).epsilon(1e-12));
+}
+
+TEST_CASE("Heave, matched method: stepped cylinder and Draugen", "[trefftz][hydro][heave][matched]") {
+  // Reference: heave_matching_infinity (N_I = 400). The two-subdomain solution converges: measured +0.30 %
+  // (q3 = 30), +0.05 % (40), +0.01 % (60). Draugen (models/draugen.toml): A33/M = 0.3456 (q3 = 30), 0.3448
+  // (80), nearly T-independent (0.34564 at T = 0.1 s, 0.34562 at 0.6 s); T0 = 0.4067 s, T_c0 = 0.4718 s. So
+  // the converged heave added mass of our Draugen reading is 11 % above the paper's 0.31 and T_c0 is 9.7 %
+  // above 0.43 s (the single-domain q3 = 30 value 0.296 is the one that sits near the paper). Tolerances: 0.5
+  // % at q3 = 30, 3e-4 at q3 = 60; Draugen q3 = 30 vs 80 within 0.5 %, T-variation below 0.1 % on 0.1..0.6 s.
+  const double a = 22.5, b = 52.1, c = 38.0, d = 250.0;
+  const double ref400 = heave_matching_infinity(a, b, c, d, 400);
+  const Setup st(cylinder_toml(a, b, c, d, 280.1));
+  HeaveOptions o;
+  o.method = "matched";
+  o.q3 = 30;
+  CHECK(std::abs(HeaveRadiation(*st.geometry, o).added_mass(kInf) / ref400 - 1.0) < 5e-3);
+  o.q3 = 60;
+  CHECK(std::abs(HeaveRadiation(*st.geometry, o).added_mass(kInf) / ref400 - 1.0) < 3e-4);
+
+  const Setup s = draugen();
+  HeaveOptions od = HeaveOptions::from_model(s.model);
+  od.method = "matched";
+  const HeavePeriod hp = heave_period(*s.geometry, od);
+  REQUIRE(hp.available);
+  INFO("A33/M = " << hp.added_mass_ratio << ", T0 = " << hp.dry_period << ", T_c0 = " << hp.period);
+  const HeaveRadiation h30(*s.geometry, od);
+  od.q3 = 80;
+  const HeaveRadiation h80(*s.geometry, od);
+  const double w = 2.0 * kPi / hp.period;
+  CHECK(std::abs(h30.added_mass(w) / h80.added_mass(w) - 1.0) < 5e-3);
+  CHECK(std::abs(h30.added_mass(2.0 * kPi / 0.1) / h30.added_mass(2.0 * kPi / 0.6) - 1.0) < 1e-3);
+  CHECK(hp.added_mass_ratio > 0.33);  // above the single-domain value (0.296): the roof flow is resolved
+  CHECK(hp.period > hp.dry_period);
 }
 
 TEST_CASE("Heave: rigid soil has no heave period", "[trefftz][hydro][heave]") {

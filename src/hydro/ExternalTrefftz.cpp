@@ -318,6 +318,97 @@ void bessel_k01_scaled(double x, double& k0e, double& k1e) {
   k1e = f * s1;
 }
 
+namespace {
+// e^{-x} I_0(x), e^{-x} I_1(x) by their power series (all terms positive: no cancellation), for the tables.
+void i01_series(double x, double& i0e, double& i1e) {
+  const double t = 0.25 * x * x;
+  double term0 = 1.0, term1 = 1.0, s0 = 1.0, s1 = 1.0;
+  for (int k = 1; k < 400; ++k) {
+    term0 *= t / (static_cast<double>(k) * k);
+    term1 *= t / (static_cast<double>(k) * (k + 1));
+    s0 += term0;
+    s1 += term1;
+    if (term0 < 1e-18 * s0 && term1 < 1e-18 * s1) break;
+  }
+  const double e = std::exp(-x);
+  i0e = s0 * e;
+  i1e = 0.5 * x * s1 * e;
+}
+
+// Chebyshev tables of sqrt(x) e^{-x} I_{0,1}(x) on [2,4], [4,8], [8,16], [16,32], as for K above.
+struct I01Tables {
+  static constexpr int kPieces = 4, kDegree = 27;
+  double c0[kPieces][kDegree], c1[kPieces][kDegree];
+  I01Tables() {
+    for (int p = 0; p < kPieces; ++p) {
+      const double a = 2.0 * std::ldexp(1.0, p), b = 2.0 * a;
+      double f0[kDegree], f1[kDegree];
+      for (int k = 0; k < kDegree; ++k) {
+        const double t = std::cos(kPi * (k + 0.5) / kDegree), x = 0.5 * (a + b) + 0.5 * (b - a) * t;
+        double i0e, i1e;
+        i01_series(x, i0e, i1e);
+        f0[k] = std::sqrt(x) * i0e;
+        f1[k] = std::sqrt(x) * i1e;
+      }
+      for (int j = 0; j < kDegree; ++j) {
+        double s0 = 0.0, s1 = 0.0;
+        for (int k = 0; k < kDegree; ++k) {
+          const double w = std::cos(kPi * j * (k + 0.5) / kDegree);
+          s0 += f0[k] * w;
+          s1 += f1[k] * w;
+        }
+        c0[p][j] = 2.0 * s0 / kDegree;
+        c1[p][j] = 2.0 * s1 / kDegree;
+      }
+    }
+  }
+};
+
+const I01Tables& i01_tables() {
+  static const I01Tables tables;
+  return tables;
+}
+}  // namespace
+
+void bessel_i01_scaled(double x, double& i0e, double& i1e) {
+  if (!(x >= 0.0)) throw NumericalError("bessel_i01_scaled: x must be >= 0");
+  if (x <= 2.0) {
+    i01_series(x, i0e, i1e);
+    return;
+  }
+  if (x < 32.0) {
+    const I01Tables& tb = i01_tables();
+    const int p = std::min(I01Tables::kPieces - 1, std::max(0, static_cast<int>(std::log2(x * 0.5))));
+    const double a = 2.0 * std::ldexp(1.0, p), b = 2.0 * a, t = (2.0 * x - a - b) / (b - a), t2 = 2.0 * t;
+    double b0 = 0.0, b1 = 0.0, d0 = 0.0, d1 = 0.0;
+    for (int j = I01Tables::kDegree - 1; j >= 1; --j) {
+      const double nb = t2 * b0 - b1 + tb.c0[p][j];
+      b1 = b0;
+      b0 = nb;
+      const double nd = t2 * d0 - d1 + tb.c1[p][j];
+      d1 = d0;
+      d0 = nd;
+    }
+    const double sx = 1.0 / std::sqrt(x);
+    i0e = (t * b0 - b1 + 0.5 * tb.c0[p][0]) * sx;
+    i1e = (t * d0 - d1 + 0.5 * tb.c1[p][0]) * sx;
+    return;
+  }
+  // A&S 9.7.1: e^{-x} I_nu(x) ~ (2 pi x)^{-1/2} sum_k (-1)^k a_k(nu) / x^k.
+  double t0 = 1.0, t1 = 1.0, s0 = 1.0, s1 = 1.0;
+  for (int k = 1; k < 60; ++k) {
+    const double o = (2.0 * k - 1.0) * (2.0 * k - 1.0), den = k * 8.0 * x;
+    t0 *= -(0.0 - o) / den;
+    t1 *= -(4.0 - o) / den;
+    s0 += t0;
+    s1 += t1;
+    if (std::abs(t0) < 1e-17 && std::abs(t1) < 1e-17) break;
+  }
+  const double f = 1.0 / std::sqrt(2.0 * kPi * x);
+  i0e = f * s0;
+  i1e = f * s1;
+}
+
 double propagating_norm(double K, double d) {
   const double x = K * d;
   const double sech = 2.0 * std::exp(-x) / (1.0 + std::exp(-2.0 * x));
@@ -513,9 +604,18 @@ Eigen::MatrixXcd project(const Assembly& a, const Eigen::MatrixXd& g) {
 
 namespace {
 // Solve M X = P with symmetric diagonal scaling; real (LDLT of -M when definite) or complex (QR).
+// Solve M X = P after the symmetric diagonal scaling Ms = S M S (unit diagonal) by the singular value
+// decomposition with a Tikhonov filter: X = S V diag(s_k / (s_k^2 + lambda^2)) U^H S P, lambda = tau s_max.
+// The Trefftz functions become nearly dependent on the wetted surface as q grows (condition 1e8 at q2 = 40
+// for Draugen, 1e16 at q2 = 80): a plain solve then returns coefficients whose huge cancelling components
+// make A(omega) jitter from one omega to the next by up to 1e-4, which the sigma^2 iteration of (57) cannot
+// tolerate. The filter leaves every component with s_k >> lambda unchanged (relative change (lambda/s_k)^2,
+// below 1e-14 for a well-conditioned system), damps the directions that round-off dominates, and is a smooth
+// function of omega. For a complex symmetric M the filtered inverse stays symmetric (Takagi factorisation),
+// so A + (i/omega) B = -pi rho P^T X keeps its reciprocity.
 template <class Matrix>
-Matrix scaled_solve(const Matrix& M, const Matrix& P, bool definite, double& residual, double& condition,
-                    double& backward) {
+Matrix scaled_solve(const Matrix& M, const Matrix& P, double tau, double& residual, double& condition,
+                    double& backward, int& filtered) {
   const int n = static_cast<int>(M.rows());
   Eigen::VectorXd s(n);
   for (int k = 0; k < n; ++k) {
@@ -524,26 +624,17 @@ Matrix scaled_solve(const Matrix& M, const Matrix& P, bool definite, double& res
   }
   const Matrix Ms = s.asDiagonal() * M * s.asDiagonal();
   const Matrix Ps = s.asDiagonal() * P;
-  Matrix Y;
-  bool done = false;
-  if constexpr (std::is_same_v<typename Matrix::Scalar, double>) {
-    if (definite) {
-      Eigen::LDLT<Eigen::MatrixXd> ldlt(-Ms);
-      if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
-        Y = -ldlt.solve(Ps);
-        const Eigen::VectorXd D = ldlt.vectorD().cwiseAbs();
-        condition = D.maxCoeff() / std::max(D.minCoeff(), 1e-300);
-        done = (Ms * Y - Ps).norm() <= 1e-12 * (Ms.norm() * Y.norm() + Ps.norm());
-      }
-    }
+  Eigen::BDCSVD<Matrix> svd(Ms, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double smax = sv.size() ? sv(0) : 0.0, lambda = tau * smax;
+  Eigen::VectorXd filter(sv.size());
+  filtered = 0;
+  for (int k = 0; k < sv.size(); ++k) {
+    filter(k) = sv(k) / (sv(k) * sv(k) + lambda * lambda);
+    if (sv(k) < 10.0 * lambda) ++filtered;
   }
-  if (!done) {
-    Eigen::ColPivHouseholderQR<Matrix> qr(Ms);
-    Y = qr.solve(Ps);
-    const auto R = qr.matrixR();
-    const double r0 = std::abs(R(0, 0)), rn = std::abs(R(n - 1, n - 1));
-    condition = r0 / std::max(rn, 1e-300);
-  }
+  condition = smax / std::max(sv.size() ? sv(sv.size() - 1) : 0.0, 1e-300);
+  const Matrix Y = svd.matrixV() * (filter.asDiagonal() * (svd.matrixU().adjoint() * Ps));
   const Matrix X = s.asDiagonal() * Y;
   const double rn = (M * X - P).norm();
   residual = rn / std::max(P.norm(), 1e-300);
@@ -551,10 +642,10 @@ Matrix scaled_solve(const Matrix& M, const Matrix& P, bool definite, double& res
   return X;
 }
 
-// A backward-stable solve leaves a backward error of a few epsilon whatever the conditioning; more means the
-// factorisation failed (or produced non-finite numbers).
+// The filtered solve leaves a residual only in the damped directions; a residual of the order of the data
+// means the system carries no information (or the numbers are not finite).
 void check_solution(const GalerkinSolution& s, const std::string& what) {
-  if (!(s.backward_error <= 1e-10) || !s.coefficients.allFinite()) {
+  if (!(s.residual <= 1e-3) || !s.coefficients.allFinite()) {
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "Trefftz Galerkin system %s: backward error %.3g, residual %.3g, condition %.3g",
@@ -564,7 +655,7 @@ void check_solution(const GalerkinSolution& s, const std::string& what) {
 }
 }  // namespace
 
-GalerkinSolution solve_galerkin(const Assembly& a, const Eigen::MatrixXd& data) {
+GalerkinSolution solve_galerkin(const Assembly& a, const Eigen::MatrixXd& data, double tau) {
   // (67a), (67b): M = Phi^T diag(w) dPhi/dn, P = Phi^T diag(w) data (test functions not conjugated).
   // Real products; the complex j = 0 column enters as a rank-one correction of row and column 0.
   const Eigen::MatrixXd wphi = a.weight.asDiagonal() * a.phi;
@@ -573,8 +664,8 @@ GalerkinSolution solve_galerkin(const Assembly& a, const Eigen::MatrixXd& data) 
   out.rhs = project(a, data);
   if (!a.complex0) {
     const Eigen::MatrixXd Mr = 0.5 * (Mre + Mre.transpose());  // symmetric by Green's identity
-    const Eigen::MatrixXd X = scaled_solve<Eigen::MatrixXd>(Mr, out.rhs.real(), true, out.residual,
-                                                            out.condition, out.backward_error);
+    const Eigen::MatrixXd X = scaled_solve<Eigen::MatrixXd>(Mr, out.rhs.real(), tau, out.residual,
+                                                            out.condition, out.backward_error, out.filtered);
     out.coefficients = X.cast<cd>();
   } else {
     Eigen::MatrixXcd M = Mre.cast<cd>();
@@ -584,15 +675,16 @@ GalerkinSolution solve_galerkin(const Assembly& a, const Eigen::MatrixXd& data) 
     M.row(0) += cd(0, 1) * row.cast<cd>();
     M.col(0) += cd(0, 1) * col.cast<cd>();
     M(0, 0) -= wim.dot(a.dphi0_im);
-    out.coefficients =
-        scaled_solve<Eigen::MatrixXcd>(M, out.rhs, false, out.residual, out.condition, out.backward_error);
+    out.coefficients = scaled_solve<Eigen::MatrixXcd>(M, out.rhs, tau, out.residual, out.condition,
+                                                      out.backward_error, out.filtered);
   }
   check_solution(out, "(67)");
   return out;
 }
 
-GalerkinSolution solve_galerkin_paper(const Assembly& a, const FunctionSet& f, const Eigen::MatrixXd& data) {
-  if (f.surface() != Surface::Waves) return solve_galerkin(a, data);
+GalerkinSolution solve_galerkin_paper(const Assembly& a, const FunctionSet& f, const Eigen::MatrixXd& data,
+                                      double tau) {
+  if (f.surface() != Surface::Waves) return solve_galerkin(a, data, tau);
   const int n = static_cast<int>(a.phi.cols());
   const int modes = static_cast<int>(data.cols());
   const cd beta = f.hankel_ref() / f.hankel_derivative_ref();  // H_m(K r3) / H_m'(K r3)
@@ -609,12 +701,13 @@ GalerkinSolution solve_galerkin_paper(const Assembly& a, const FunctionSet& f, c
   const Eigen::MatrixXd P = wphi.transpose() * data;  // (67b)
   GalerkinSolution out;
   double res1, cond1, res2, cond2, be1, be2;
-  const Eigen::MatrixXd c = scaled_solve<Eigen::MatrixXd>(M, P, false, res1, cond1, be1);
+  int f1, f2;
+  const Eigen::MatrixXd c = scaled_solve<Eigen::MatrixXd>(M, P, tau, res1, cond1, be1, f1);
   // (39): sum_{k>=1} cbar_k m_nk = -c0 \int phi_n d phibar_0/dn r dl, n = 1..q.
   const Eigen::MatrixXd Mbar = M.bottomRightCorner(n - 1, n - 1);
   const Eigen::VectorXd pbar_unit = -(wphi.rightCols(n - 1).transpose() * bar_dn);
   const Eigen::MatrixXd pbar = pbar_unit * c.row(0);
-  const Eigen::MatrixXd cbar = scaled_solve<Eigen::MatrixXd>(Mbar, pbar, false, res2, cond2, be2);
+  const Eigen::MatrixXd cbar = scaled_solve<Eigen::MatrixXd>(Mbar, pbar, tau, res2, cond2, be2, f2);
   out.coefficients.resize(n, modes);
   for (int i = 0; i < modes; ++i) {
     out.coefficients(0, i) = c(0, i) * beta;  // c0 Z_0 H(Kr)/H'(Kr3) = c0 beta phi_0
@@ -624,6 +717,7 @@ GalerkinSolution solve_galerkin_paper(const Assembly& a, const FunctionSet& f, c
   out.residual = std::max(res1, res2);
   out.condition = std::max(cond1, cond2);
   out.backward_error = std::max(be1, be2);
+  out.filtered = std::max(f1, f2);
   check_solution(out, "(67)/(39), paper variant");
   return out;
 }
@@ -650,6 +744,330 @@ Eigen::VectorXd boundary_error(const Assembly& a, const Eigen::MatrixXd& data, c
   return out;
 }
 
+// ------------------------------------------------------------------------------------------------------------
+// Two-subdomain ("matched") solution; see ExternalTrefftz.hpp. Conventions as above: data = g * stretch,
+// F_ik = \int_Gamma phi_k g_i r dl, phi = psi - i psibar.
+bool MatchedSolver::applicable(const TowerGeometry& g) {
+  const Model& m = g.model();
+  const double d = m.environment.sea_depth, l2 = m.tower.caisson_height;
+  if (!(l2 > 0.0 && l2 < d)) return false;
+  const double r1 = g.r1(), r2 = g.r2();
+  if (!(r1 < r2 * (1.0 - 1e-9))) return false;
+  // the caisson wall is the cylinder r = r2 on 0 < z < l2, the tower stays inside r2 above it
+  for (int k = 0; k <= 64; ++k) {
+    const double z = l2 * k / 64.0;
+    if (std::abs(g.outer_radius(z, Side::Below) - r2) > 1e-9 * r2) return false;
+    if (std::abs(g.outer_slope(z, Side::Below)) > 1e-12) return false;
+  }
+  for (int k = 0; k <= 256; ++k) {
+    const double z = l2 + (d - l2) * k / 256.0;
+    if (g.outer_radius(z, Side::Above) >= r2) return false;
+  }
+  return true;
+}
+
+MatchedSolver::MatchedSolver(const TowerGeometry& geometry, int order, Surface surface, double omega, int q,
+                             int points, double max_piece)
+    : geometry_(geometry),
+      m_(order),
+      points_(points),
+      surface_(surface),
+      omega_(omega),
+      d_(geometry.model().environment.sea_depth),
+      l2_(geometry.model().tower.caisson_height),
+      h_(d_ - l2_),
+      r1_(geometry.r1()),
+      r2_(geometry.r2()),
+      ra_(0),
+      max_piece_(max_piece),
+      // region I: full depth, normalised at r2 (R_j(r2) = 1)
+      exterior_(order, surface, omega, geometry.model().environment.gravity, d_, q, r2_),
+      // region II: the layer of depth h above the roof (only its vertical functions are used)
+      layer_(order, surface, omega, geometry.model().environment.gravity, d_ - l2_,
+             std::max(8, static_cast<int>(std::lround((q + 1) * (d_ - l2_) / d_))) - 1, r2_) {
+  if (!applicable(geometry)) throw NumericalError("MatchedSolver: the geometry has no caisson roof");
+  K_ = exterior_.wave_number();
+  ra_ = r2_;
+  for (int k = 0; k <= 2048; ++k)
+    ra_ = std::min(ra_, geometry.outer_radius(l2_ + h_ * k / 2048.0, Side::Above));
+  prop0_ = surface == Surface::Waves || surface == Surface::RigidLid;
+  if (surface == Surface::Waves) {
+    cd hb, hdb, ha, hda;
+    const double kap = layer_.wave_number();
+    hankel_pair(m_, kap * r2_, hb, hdb);
+    hankel_pair(m_, kap * ra_, ha, hda);
+    nF0_ = std::abs(hb);  // F_0 = J_m(kappa r) / |H_m(kappa r2)|
+    nG0_ = std::abs(ha);  // G_0 = Y_m(kappa r) / |H_m(kappa ra)|
+  }
+  for (double k : layer_.wave_numbers()) {
+    double i0, i1, k0, k1;
+    waves::bessel_i01_scaled(k * r2_, i0, i1);
+    waves::bessel_k01_scaled(k * ra_, k0, k1);
+    ie_ref_.push_back(m_ == 0 ? i0 : i1);
+    ke_ref_.push_back(m_ == 0 ? k0 : k1);
+  }
+}
+
+void MatchedSolver::layer_radial(double r, double* F, double* dF, double* G, double* dG) const {
+  int l = 0;
+  if (surface_ == Surface::Waves) {
+    const double kap = layer_.wave_number();
+    cd h, hd;
+    hankel_pair(m_, kap * r, h, hd);
+    F[0] = h.real() / nF0_;
+    dF[0] = kap * hd.real() / nF0_;
+    G[0] = h.imag() / nG0_;
+    dG[0] = kap * hd.imag() / nG0_;
+    l = 1;
+  } else if (surface_ == Surface::RigidLid) {  // m = 1
+    F[0] = r / r2_;
+    dF[0] = 1.0 / r2_;
+    G[0] = ra_ / r;
+    dG[0] = -ra_ / (r * r);
+    l = 1;
+  }
+  const auto& kk = layer_.wave_numbers();
+  for (std::size_t i = 0; i < kk.size(); ++i, ++l) {
+    const double k = kk[i], x = k * r;
+    double i0, i1, k0, k1;
+    waves::bessel_i01_scaled(x, i0, i1);
+    waves::bessel_k01_scaled(x, k0, k1);
+    const double ei = std::exp(k * (r - r2_)) / ie_ref_[i], ek = std::exp(-k * (r - ra_)) / ke_ref_[i];
+    if (m_ == 0) {  // I_0' = I_1, K_0' = -K_1
+      F[l] = i0 * ei;
+      dF[l] = k * i1 * ei;
+      G[l] = k0 * ek;
+      dG[l] = -k * k1 * ek;
+    } else {  // I_1' = I_0 - I_1/x, K_1' = -K_0 - K_1/x
+      F[l] = i1 * ei;
+      dF[l] = k * (i0 - i1 / x) * ei;
+      G[l] = k1 * ek;
+      dG[l] = -k * (k0 + k1 / x) * ek;
+    }
+  }
+}
+
+void MatchedSolver::particular(double r, double z, double& p, double& pr, double& pz) const {
+  // Laplace for the order-m harmonic, d p/dz = q_m(r) on the roof z = l2 (q_1 = -r, q_0 = 1), the surface
+  // condition on z = d (Waves: p_z = K p; RigidLid: p_z = 0; ZeroPotential: p = 0), per unit roof scale.
+  // (Waves: the surface condition is p_z = (omega^2 / g) p, with omega^2 / g, not the wave number K.)
+  const double u = z - d_;
+  const double c =
+      surface_ == Surface::Waves ? geometry_.model().environment.gravity / (omega_ * omega_) : 0.0;
+  if (m_ == 0) {
+    p = u + c;
+    pr = 0.0;
+    pz = 1.0;
+  } else if (surface_ == Surface::RigidLid) {
+    p = -(r * r * r - 4.0 * r * u * u) / (8.0 * h_);
+    pr = -(3.0 * r * r - 4.0 * u * u) / (8.0 * h_);
+    pz = r * u / h_;
+  } else {
+    p = -r * (u + c);
+    pr = -(u + c);
+    pz = -r;
+  }
+}
+
+MatchedSolver::Result MatchedSolver::solve(const WallData& wall, int modes,
+                                           const Eigen::VectorXd& roof_scale) const {
+  using Mat = Eigen::MatrixXd;
+  using Vec = Eigen::VectorXd;
+  const int NI = exterior_.size(), NII = layer_.size(), n = NI + 2 * NII;
+  const double kmax = std::max(exterior_.max_rate(), layer_.max_rate());
+  const double hmax = std::min(max_piece_, points_ / (2.0 * std::max(kmax, 1e-12)));
+  // graded towards the surface for Z_0, Y_0 ~ e^{K (z - d)}
+  std::vector<double> grade;
+  if (K_ > 0.0)
+    for (double s = 1.0 / K_; s < h_; s *= 2.0) grade.push_back(d_ - s);
+  std::sort(grade.begin(), grade.end());  // composite_gauss needs ascending breakpoints
+  std::vector<double> tw_breaks = geometry_.breakpoints();
+  tw_breaks.insert(tw_breaks.end(), grade.begin(), grade.end());
+  std::sort(tw_breaks.begin(), tw_breaks.end());
+  const QuadratureRule cw = composite_gauss(0.0, l2_, geometry_.breakpoints(), points_, hmax);
+  const QuadratureRule itf = composite_gauss(l2_, d_, grade, points_, hmax);
+  const QuadratureRule tw = composite_gauss(l2_, d_, tw_breaks, points_, hmax);
+  double hface = hmax;
+  if (K_ > 0.0 && K_ * h_ < 40.0) hface = std::min(hface, points_ / (2.0 * K_));
+  const QuadratureRule roof = composite_gauss(r1_, r2_, {}, points_, hface);
+  const int Ncw = static_cast<int>(cw.nodes.size()), Ni = static_cast<int>(itf.nodes.size());
+  const int Ntw = static_cast<int>(tw.nodes.size()), Nr = static_cast<int>(roof.nodes.size());
+
+  // Region I radial factors at r2 (R_j(r2) = 1; dR_0 complex), region II radial factors at r2.
+  std::vector<cd> R(static_cast<std::size_t>(NI)), dR(R);
+  exterior_.radial(r2_, R.data(), dR.data());
+  Eigen::VectorXcd dRv(NI);
+  for (int j = 0; j < NI; ++j) dRv(j) = dR[static_cast<std::size_t>(j)];
+  Vec F2(NII), dF2(NII), G2(NII), dG2(NII);
+  layer_radial(r2_, F2.data(), dF2.data(), G2.data(), dG2.data());
+
+  // Node tables (rows: nodes). Z: region-I vertical functions, Y: layer functions; g: wall data.
+  Mat Zc(Ncw, NI), Zi(Ni, NI), Yi(Ni, NII), gc(Ncw, modes), gt(Ntw, modes);
+  Vec wc(Ncw), wi(Ni), pi_(Ni), pri(Ni);
+  std::vector<double> dZ(static_cast<std::size_t>(NI)), dY(static_cast<std::size_t>(NII));
+  for (int p = 0; p < Ncw; ++p) {
+    const double z = cw.nodes[static_cast<std::size_t>(p)];
+    wc(p) = cw.weights[static_cast<std::size_t>(p)];
+    Eigen::RowVectorXd zrow(NI);
+    exterior_.vertical(z, zrow.data(), dZ.data());
+    Zc.row(p) = zrow;
+    Eigen::RowVectorXd grow(modes);
+    wall(z, grow.data());
+    gc.row(p) = grow;
+  }
+  for (int p = 0; p < Ni; ++p) {
+    const double z = itf.nodes[static_cast<std::size_t>(p)];
+    wi(p) = itf.weights[static_cast<std::size_t>(p)];
+    Eigen::RowVectorXd zrow(NI), yrow(NII);
+    exterior_.vertical(z, zrow.data(), dZ.data());
+    layer_.vertical(z - l2_, yrow.data(), dY.data());
+    Zi.row(p) = zrow;
+    Yi.row(p) = yrow;
+    double pz;
+    particular(r2_, z, pi_(p), pri(p), pz);
+  }
+  // Tower wall: potential (V) and normal derivative times stretch (D) of the F and G families.
+  Mat VtF(Ntw, NII), VtG(Ntw, NII), DtF(Ntw, NII), DtG(Ntw, NII), Yt(Ntw, NII);
+  Vec wt(Ntw), st(Ntw), ptw(Ntw), pntw(Ntw);
+  {
+    Vec Y(NII), F(NII), dF(NII), G(NII), dG(NII), dYv(NII);
+    for (int p = 0; p < Ntw; ++p) {
+      const double z = tw.nodes[static_cast<std::size_t>(p)], Re = geometry_.outer_radius(z);
+      const double Rp = geometry_.outer_slope(z);
+      wt(p) = tw.weights[static_cast<std::size_t>(p)] * Re;
+      st(p) = std::sqrt(1.0 + Rp * Rp);
+      layer_.vertical(z - l2_, Y.data(), dYv.data());
+      layer_radial(Re, F.data(), dF.data(), G.data(), dG.data());
+      Yt.row(p) = Y.transpose();
+      VtF.row(p) = Y.cwiseProduct(F).transpose();
+      VtG.row(p) = Y.cwiseProduct(G).transpose();
+      DtF.row(p) = (dF.cwiseProduct(Y) - Rp * F.cwiseProduct(dYv)).transpose();
+      DtG.row(p) = (dG.cwiseProduct(Y) - Rp * G.cwiseProduct(dYv)).transpose();
+      double pp, ppr, ppz;
+      particular(Re, z, pp, ppr, ppz);
+      ptw(p) = pp;
+      pntw(p) = ppr - Rp * ppz;
+      Eigen::RowVectorXd grow(modes);
+      wall(z, grow.data());
+      gt.row(p) = grow;
+    }
+  }
+
+  // The matching system (rows: flux on r = r2 tested with Z_j; continuity tested with Y_l; tower wall
+  // tested with Y_l R_e dz). Unknowns [alpha; beta; gamma].
+  Eigen::MatrixXcd A = Eigen::MatrixXcd::Zero(n, n), rhs = Eigen::MatrixXcd::Zero(n, modes);
+  const Mat ZZ =
+      Zc.transpose() * wc.asDiagonal() * Zc + Zi.transpose() * wi.asDiagonal() * Zi;  // \int_0^d Z_j Z_k
+  const Mat ZY = Zi.transpose() * wi.asDiagonal() * Yi;                               // \int Z_j Y_l
+  const Mat YY = Yi.transpose() * wi.asDiagonal() * Yi;                               // \int Y_l Y_k
+  A.topLeftCorner(NI, NI) = ZZ.cast<cd>() * dRv.asDiagonal();
+  A.block(0, NI, NI, NII) = -(ZY * dF2.asDiagonal()).cast<cd>();
+  A.block(0, NI + NII, NI, NII) = -(ZY * dG2.asDiagonal()).cast<cd>();
+  rhs.topRows(NI) = (Zc.transpose() * wc.asDiagonal() * gc +
+                     (Zi.transpose() * wi.cwiseProduct(pri)) * roof_scale.transpose())
+                        .cast<cd>();
+  A.block(NI, 0, NII, NI) = ZY.transpose().cast<cd>();  // R_k(r2) = 1
+  A.block(NI, NI, NII, NII) = -(YY * F2.asDiagonal()).cast<cd>();
+  A.block(NI, NI + NII, NII, NII) = -(YY * G2.asDiagonal()).cast<cd>();
+  rhs.middleRows(NI, NII) = ((Yi.transpose() * wi.cwiseProduct(pi_)) * roof_scale.transpose()).cast<cd>();
+  const Mat WY = wt.asDiagonal() * Yt;
+  A.block(NI + NII, NI, NII, NII) = (WY.transpose() * DtF).cast<cd>();
+  A.block(NI + NII, NI + NII, NII, NII) = (WY.transpose() * DtG).cast<cd>();
+  rhs.bottomRows(NII) = (WY.transpose() * (gt - pntw * roof_scale.transpose())).cast<cd>();
+
+  // Row and column equilibration, column-pivoted QR.
+  Vec rs(n), cs(n);
+  for (int i = 0; i < n; ++i) {
+    const double mx = A.row(i).cwiseAbs().maxCoeff();
+    rs(i) = mx > 0.0 ? 1.0 / mx : 1.0;
+  }
+  const Eigen::MatrixXcd Ar = rs.asDiagonal() * A;
+  for (int j = 0; j < n; ++j) {
+    const double mx = Ar.col(j).cwiseAbs().maxCoeff();
+    cs(j) = mx > 0.0 ? 1.0 / mx : 1.0;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(Ar * cs.asDiagonal());
+  Result out;
+  out.roof_scale = roof_scale;
+  out.coefficients = cs.asDiagonal() * qr.solve(rs.asDiagonal() * rhs);
+  {
+    const auto Rm = qr.matrixR();
+    out.condition = std::abs(Rm(0, 0)) / std::max(std::abs(Rm(n - 1, n - 1)), 1e-300);
+  }
+  out.residual = (A * out.coefficients - rhs).norm() / std::max(rhs.norm(), 1e-300);
+  if (!out.coefficients.allFinite() || !(out.residual <= 1e-6))
+    throw NumericalError("matched Trefftz system: residual " + std::to_string(out.residual));
+  const Eigen::MatrixXcd& X = out.coefficients;
+  const Eigen::MatrixXcd Xa = X.topRows(NI), Xb = X.middleRows(NI, NII), Xg = X.bottomRows(NII);
+
+  // Generalised forces F_ik = \int_Gamma phi_k g_i r dl: caisson wall (region I at r2), tower wall and
+  // roof (region II with the particular part s_k p).
+  const Eigen::MatrixXcd phic = Zc.cast<cd>() * Xa;  // R_j(r2) = 1
+  const Eigen::MatrixXcd phit =
+      VtF.cast<cd>() * Xb + VtG.cast<cd>() * Xg + (ptw * roof_scale.transpose()).cast<cd>();
+  out.form = (gc.transpose() * (r2_ * wc).asDiagonal()).cast<cd>() * phic +
+             (gt.transpose() * wt.asDiagonal()).cast<cd>() * phit;
+  Vec Yr(NII), dYr(NII);
+  layer_.vertical(0.0, Yr.data(), dYr.data());  // Y_l on the roof
+  Mat VrF(Nr, NII), VrG(Nr, NII);
+  Vec wr(Nr), pr_(Nr), qr_(Nr);
+  {
+    Vec F(NII), dF(NII), G(NII), dG(NII);
+    for (int p = 0; p < Nr; ++p) {
+      const double r = roof.nodes[static_cast<std::size_t>(p)];
+      wr(p) = roof.weights[static_cast<std::size_t>(p)] * r;
+      layer_radial(r, F.data(), dF.data(), G.data(), dG.data());
+      VrF.row(p) = Yr.cwiseProduct(F).transpose();
+      VrG.row(p) = Yr.cwiseProduct(G).transpose();
+      double ppr, ppz;
+      particular(r, l2_, pr_(p), ppr, ppz);
+      qr_(p) = m_ == 0 ? 1.0 : -r;  // roof data per unit roof scale
+    }
+  }
+  const Eigen::MatrixXcd phir =
+      VrF.cast<cd>() * Xb + VrG.cast<cd>() * Xg + (pr_ * roof_scale.transpose()).cast<cd>();
+  out.form += (roof_scale * (wr.cwiseProduct(qr_)).transpose()).cast<cd>() * phir;
+
+  // Body-condition error on the walls (the roof condition holds exactly), relative to the data.
+  const Eigen::MatrixXcd ec = (Zc.cast<cd>() * (dRv.asDiagonal() * Xa)) - gc.cast<cd>();
+  const Eigen::MatrixXcd et =
+      DtF.cast<cd>() * Xb + DtG.cast<cd>() * Xg + (pntw * roof_scale.transpose()).cast<cd>() - gt.cast<cd>();
+  out.boundary_error = Vec(modes);
+  const Vec wts = wt.cwiseQuotient(st);
+  for (int i = 0; i < modes; ++i) {
+    const double err =
+        (r2_ * wc.array() * ec.col(i).array().abs2()).sum() + (wts.array() * et.col(i).array().abs2()).sum();
+    const double nrm = (r2_ * wc.array() * gc.col(i).array().square()).sum() +
+                       (wts.array() * gt.col(i).array().square()).sum() +
+                       roof_scale(i) * roof_scale(i) * (wr.array() * qr_.array().square()).sum();
+    out.boundary_error(i) = nrm > 0.0 ? std::sqrt(err / nrm) : 0.0;
+  }
+  out.far_field_amplitude = Eigen::VectorXcd::Zero(modes);
+  if (surface_ == Surface::Waves) out.far_field_amplitude = X.row(0).transpose() / exterior_.hankel_ref();
+  return out;
+}
+
+std::complex<double> MatchedSolver::wall_potential(const Result& res, int mode, double z, Side side) const {
+  const int NI = exterior_.size(), NII = layer_.size();
+  if (z < l2_ || (z == l2_ && side == Side::Below)) {
+    std::vector<double> Z(static_cast<std::size_t>(NI)), dZ(Z);
+    exterior_.vertical(z, Z.data(), dZ.data());
+    cd phi = 0.0;
+    for (int k = 0; k < NI; ++k) phi += res.coefficients(k, mode) * Z[k];  // R_k(r2) = 1
+    return phi;
+  }
+  const double Re = geometry_.outer_radius(z, Side::Above);
+  std::vector<double> Y(static_cast<std::size_t>(NII)), dY(Y), F(Y), dF(Y), G(Y), dG(Y);
+  layer_.vertical(z - l2_, Y.data(), dY.data());
+  layer_radial(Re, F.data(), dF.data(), G.data(), dG.data());
+  double pp, ppr, ppz;
+  particular(Re, z, pp, ppr, ppz);
+  cd phi = res.roof_scale(mode) * pp;
+  for (int k = 0; k < NII; ++k)
+    phi += Y[k] * (res.coefficients(NI + k, mode) * F[k] + res.coefficients(NI + NII + k, mode) * G[k]);
+  return phi;
+}
+
 }  // namespace trefftz
 
 // ------------------------------------------------------------------------------------------------------------
@@ -672,8 +1090,9 @@ struct TrefftzExternal::Solved {
 TrefftzExternal::TrefftzExternal(const TowerGeometry& geometry, const BeamBasis& basis,
                                  const TrefftzOptions& options)
     : model_(geometry.model()), geometry_(model_), basis_(basis), options_(options) {
-  if (options_.variant != "outgoing" && options_.variant != "paper")
-    throw InputError("TrefftzOptions", "variant", options_.variant, "must be \"outgoing\" or \"paper\"");
+  if (options_.variant != "outgoing" && options_.variant != "paper" && options_.variant != "matched")
+    throw InputError("TrefftzOptions", "variant", options_.variant,
+                     "must be \"outgoing\", \"paper\" or \"matched\"");
   if (options_.q2 < 1) throw InputError("TrefftzOptions", "q2", std::to_string(options_.q2), "must be >= 1");
   if (options_.quadrature_points < 2)
     throw InputError("TrefftzOptions", "quadrature_points", std::to_string(options_.quadrature_points),
@@ -717,8 +1136,9 @@ TrefftzExternal::Solved TrefftzExternal::solve(double omega) const {
       trefftz::wetted_surface(geometry_, options_.quadrature_points, options_.max_piece, f.max_rate(), K);
   const Eigen::MatrixXd data = mode_data(nodes);
   const trefftz::Assembly a = trefftz::assemble(f, nodes);
-  trefftz::GalerkinSolution sol = (options_.variant == "paper") ? trefftz::solve_galerkin_paper(a, f, data)
-                                                                : trefftz::solve_galerkin(a, data);
+  trefftz::GalerkinSolution sol = (options_.variant == "paper")
+                                      ? trefftz::solve_galerkin_paper(a, f, data, options_.regularisation)
+                                      : trefftz::solve_galerkin(a, data, options_.regularisation);
   RadiationResult r;
   r.omega = omega;
   r.wave_number = K;
@@ -726,6 +1146,7 @@ TrefftzExternal::Solved TrefftzExternal::solve(double omega) const {
   r.nodes = static_cast<int>(nodes.size());
   r.residual = sol.residual;
   r.backward_error = sol.backward_error;
+  r.filtered = sol.filtered;
   r.condition = sol.condition;
   // A + (i/omega) B = -pi rho F   (56b)
   const Eigen::MatrixXcd F = trefftz::boundary_form(sol);
@@ -747,7 +1168,56 @@ TrefftzExternal::Solved TrefftzExternal::solve(double omega) const {
   return Solved{surface, omega, std::move(f), std::move(sol), std::move(r)};
 }
 
-RadiationResult TrefftzExternal::radiation(double omega) const { return solve(omega).result; }
+bool TrefftzExternal::matched() const {
+  return options_.variant == "matched" && trefftz::MatchedSolver::applicable(geometry_);
+}
+
+RadiationResult TrefftzExternal::radiation(double omega) const {
+  if (!matched()) return solve(omega).result;
+  Eigen::VectorXd roof;
+  const auto [solver, res] = solve_matched(omega, roof);
+  const int Q = basis_.size();
+  RadiationResult r;
+  r.omega = omega;
+  r.wave_number = solver->exterior().wave_number();
+  r.functions = solver->region1() + 2 * solver->region2();
+  r.residual = res.residual;
+  r.condition = res.condition;
+  const Eigen::MatrixXcd Z = -kPi * rho_ * 0.5 * (res.form + res.form.transpose());  // (56b)
+  r.added_mass = Z.real();
+  r.damping = Eigen::MatrixXd::Zero(Q, Q);
+  r.damping_far_field = Eigen::MatrixXd::Zero(Q, Q);
+  r.far_field_amplitude = res.far_field_amplitude;
+  if (solver->exterior().surface() == trefftz::Surface::Waves) {
+    r.damping = omega * Z.imag();
+    const double N0 = waves::propagating_norm(r.wave_number, d_);
+    r.damping_far_field =
+        (2.0 * rho_ * omega * N0) * (r.far_field_amplitude * r.far_field_amplitude.adjoint()).real();
+  }
+  r.boundary_error = res.boundary_error;
+  return r;
+}
+
+std::pair<std::unique_ptr<trefftz::MatchedSolver>, trefftz::MatchedSolver::Result>
+TrefftzExternal::solve_matched(double omega, Eigen::VectorXd& roof) const {
+  using trefftz::Surface;
+  if (!(omega >= 0.0)) throw NumericalError("TrefftzExternal: omega must be >= 0");
+  const Surface surface = omega == 0.0        ? Surface::RigidLid
+                          : std::isinf(omega) ? Surface::ZeroPotential
+                                              : Surface::Waves;
+  auto solver = std::make_unique<trefftz::MatchedSolver>(geometry_, 1, surface, omega, options_.q2,
+                                                         options_.quadrature_points, options_.max_piece);
+  const int Q = basis_.size();
+  Eigen::VectorXd v, d1, d2;
+  basis_.evaluate_all(model_.tower.caisson_height, v, roof, d2);  // roof data -r xi_i'(l2): scale xi_i'(l2)
+  const auto wall = [this, Q](double z, double* out) {
+    Eigen::VectorXd a, b, c;
+    basis_.evaluate_all(z, a, b, c);
+    for (int i = 0; i < Q; ++i) out[i] = a(i);  // (46c) times stretch: W on the walls
+  };
+  auto res = solver->solve(wall, Q, roof);
+  return {std::move(solver), std::move(res)};
+}
 
 Eigen::MatrixXd TrefftzExternal::added_mass(double omega) const { return radiation(omega).added_mass; }
 Eigen::MatrixXd TrefftzExternal::damping(double omega) const { return radiation(omega).damping; }
@@ -759,7 +1229,6 @@ HydroProfile TrefftzExternal::hydro_profile(int function, double omega, int poin
     throw InputError("hydro-profile", "function", std::to_string(function),
                      "must be a basis index in 0.." + std::to_string(basis_.size() - 1));
   if (points < 2) points = 2;
-  const Solved s = solve(omega);
   const double l2 = model_.tower.caisson_height;
   HydroProfile out;
   std::vector<std::pair<double, Side>> grid;
@@ -773,14 +1242,32 @@ HydroProfile TrefftzExternal::hydro_profile(int function, double omega, int poin
     }
     if (z != l2) grid.emplace_back(z, Side::Above);
   }
-  const int n = s.functions.size();
-  std::vector<cd> v(static_cast<std::size_t>(n)), vr(v), vz(v);
+  std::function<cd(double, Side)> potential;
+  std::unique_ptr<trefftz::MatchedSolver> msolver;
+  trefftz::MatchedSolver::Result mres;
+  std::unique_ptr<Solved> ssolved;
+  if (matched()) {
+    Eigen::VectorXd roof;
+    auto [sv, rs] = solve_matched(omega, roof);
+    msolver = std::move(sv);
+    mres = std::move(rs);
+    potential = [&](double z, Side side) { return msolver->wall_potential(mres, function, z, side); };
+  } else {
+    ssolved = std::make_unique<Solved>(solve(omega));
+    potential = [&](double z, Side side) {
+      const int n = ssolved->functions.size();
+      std::vector<cd> v(static_cast<std::size_t>(n)), vr(v), vz(v);
+      ssolved->functions.evaluate(geometry_.outer_radius(z, side), z, v.data(), vr.data(), vz.data());
+      cd phi = 0.0;
+      for (int j = 0; j < n; ++j)
+        phi += ssolved->solution.coefficients(j, function) * v[static_cast<std::size_t>(j)];
+      return phi;
+    };
+  }
   double xi, d1, d2;
   for (const auto& [z, side] : grid) {
     const double R = geometry_.outer_radius(z, side);
-    s.functions.evaluate(R, z, v.data(), vr.data(), vz.data());
-    cd phi = 0.0;
-    for (int j = 0; j < n; ++j) phi += s.solution.coefficients(j, function) * v[static_cast<std::size_t>(j)];
+    const cd phi = potential(z, side);
     basis_.evaluate(function, z, xi, d1, d2);
     out.z.push_back(z);
     out.radius.push_back(R);

@@ -20,6 +20,7 @@
 // psibar) for comparison. ExternalTrefftz.cpp opens with the derivation and the conventions.
 #include <Eigen/Dense>
 #include <complex>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,10 +33,16 @@
 namespace monotower {
 
 struct TrefftzOptions {
-  int q2 = 40;                       // evanescent terms (q2 + 1 Trefftz functions with the propagating one)
-  int quadrature_points = 16;        // Gauss points per piece of the wetted surface
-  double max_piece = 10.0;           // m; pieces are also kept below ~n/(2 K_q2) for the oscillating terms
-  std::string variant = "outgoing";  // "outgoing" (complex, default) | "paper" ((66a)/(66b), shared c0)
+  int q2 = 40;                 // evanescent terms (q2 + 1 Trefftz functions with the propagating one)
+  int quadrature_points = 16;  // Gauss points per piece of the wetted surface
+  double max_piece = 10.0;     // m; pieces are also kept below ~n/(2 K_q2) for the oscillating terms
+  /// "outgoing" (complex single-domain (66a)/(67), default) | "paper" ((66a)/(66b), shared c0) |
+  /// "matched" (two subdomains matched at r = r2 above the caisson roof, trefftz::MatchedSolver; falls back
+  /// to "outgoing" on a geometry without a roof).
+  std::string variant = "outgoing";
+  /// Tikhonov filter lambda = regularisation * s_max in the SVD solve of the scaled Galerkin system
+  /// (ExternalTrefftz.cpp, scaled_solve): no effect on directions with s >> lambda, keeps A(omega) smooth.
+  double regularisation = 1e-13;
   /// q2 = discretisation.external_trefftz, quadrature_points, quadrature_max_piece of the model.
   static TrefftzOptions from_model(const Model& model);
 };
@@ -51,7 +58,8 @@ struct RadiationResult {
   Eigen::VectorXcd far_field_amplitude;
   double residual = 0;             // ||M C - P|| / ||P|| of the solved Galerkin system
   double backward_error = 0;       // ||M C - P|| / (||M|| ||C|| + ||P||)
-  double condition = 0;            // estimate of the condition number of the scaled Galerkin matrix
+  double condition = 0;            // s_max / s_min of the scaled Galerkin matrix
+  int filtered = 0;                // singular directions with s < 10 lambda (damped by the filter)
   Eigen::VectorXd boundary_error;  // per basis function: rms(d phi/dn - data) / rms(data) on Gamma
   int functions = 0;               // Trefftz functions used (q2 + 1)
   int nodes = 0;                   // quadrature nodes on the wetted surface
@@ -75,6 +83,8 @@ std::vector<double> evanescent_wave_numbers(double omega, double g, double d, in
 /// e^x K_0(x), e^x K_1(x), x > 0: power series below 2, Steed's continued fraction (Temme) above;
 /// relative accuracy about 1e-15 (std::cyl_bessel_k underflows for x > ~700 and is 20x slower).
 void bessel_k01_scaled(double x, double& k0e, double& k1e);
+/// e^{-x} I_0(x), e^{-x} I_1(x), x >= 0: power series below 2, Chebyshev tables to 32, Hankel's series above.
+void bessel_i01_scaled(double x, double& i0e, double& i1e);
 /// N0 = \int_0^d Z_0^2 dz with Z_0 = cosh(Kz)/cosh(Kd).
 double propagating_norm(double K, double d);
 }  // namespace waves
@@ -118,6 +128,9 @@ class FunctionSet {
   double wave_number() const { return K_; }  // 0 unless Waves
   /// The largest evanescent wave number (the fastest z-oscillation / r-decay), 1/m.
   double max_rate() const { return k_.empty() ? 0.0 : k_.back(); }
+  /// The evanescent (or limit) wave numbers in the order of the functions after the j = 0 term of
+  /// Waves/RigidLid (all q + 1 of them for ZeroPotential).
+  const std::vector<double>& wave_numbers() const { return k_; }
   /// phi_j, d phi_j/dr, d phi_j/dz at (r, z) for j = 0..q (complex only for j = 0 with Waves).
   void evaluate(double r, double z, std::complex<double>* phi, std::complex<double>* phi_r,
                 std::complex<double>* phi_z) const;
@@ -158,23 +171,73 @@ struct GalerkinSolution {
   Eigen::MatrixXcd rhs;       // P of (67b)
   double residual = 0;        // ||M C - P|| / ||P||
   double backward_error = 0;  // ||M C - P|| / (||M|| ||C|| + ||P||)
-  double condition = 0;       // estimate for the diagonally scaled M
+  double condition = 0;       // s_max / s_min of the diagonally scaled M
+  int filtered = 0;           // singular directions with s < 10 lambda
 };
 /// (67) with complex outgoing functions: M C = P, M_nk = \int phi_n (d phi_k/dn) r dl (67a),
 /// P_ni = \int phi_n g_i r dl (67b) (no conjugation: M is complex symmetric, by Green's second identity).
-/// Symmetric diagonal scaling, then column-pivoted QR (LDLT of -M for the real limit problems, where -M is
-/// a Gram matrix of the Dirichlet form). Throws NumericalError if the backward error exceeds 1e-10.
-GalerkinSolution solve_galerkin(const Assembly& assembly, const Eigen::MatrixXd& data);
+/// Symmetric diagonal scaling to unit diagonal, then the SVD with a Tikhonov filter lambda = tau s_max
+/// (for the real limit problems -M is a Gram matrix of the Dirichlet form, positive definite). Throws
+/// NumericalError if the result is not finite or leaves a residual above 1e-3 of the data.
+GalerkinSolution solve_galerkin(const Assembly& assembly, const Eigen::MatrixXd& data, double tau = 1e-13);
 /// The paper's variant (Waves only): real (67) on {Re(beta phi_0), phi_j} (beta = H_m(K r3)/H_m'(K r3), i.e.
 /// the printed (J'J + Y'Y)/(J'^2 + Y'^2) function of (66a)) for psi, then (39) for the evanescent
 /// coefficients of psibar with the same real c0; returned in the complex form above.
 GalerkinSolution solve_galerkin_paper(const Assembly& assembly, const FunctionSet& functions,
-                                      const Eigen::MatrixXd& data);
+                                      const Eigen::MatrixXd& data, double tau = 1e-13);
 /// F_ik = \int_Gamma phi_k g_i r dl = (P^T C)_ik, modes x modes.
 Eigen::MatrixXcd boundary_form(const GalerkinSolution& solution);
 /// Per mode: rms over Gamma (weight r dl) of d phi/dn - g, relative to rms(g).
 Eigen::VectorXd boundary_error(const Assembly& assembly, const Eigen::MatrixXd& data,
                                const Eigen::MatrixXcd& C);
+
+/// Two-subdomain Trefftz solution ("matched"), for a caisson of constant radius r2 on 0 < z < l2 whose roof
+/// (r1 < r < r2, z = l2 < d) carries a tower R_e(z) <= r2. Region I (r > r2, 0 < z < d): the exterior
+/// functions of FunctionSet normalised at r2. Region II (R_e(z) < r < r2, l2 < z < d): the layer
+/// eigenfunctions Y_l(z - l2) of depth h = d - l2 (Y_l' = 0 on the roof) times both radial kinds
+/// (J_m, Y_m for the propagating layer mode, r/r2 and ra/r for the rigid lid, I_m/I_m(r2) and K_m/K_m(ra)
+/// otherwise; ra = min R_e above l2), plus a particular solution that carries the roof data. Matching on
+/// r = r2 (continuity projected on Y_l, radial flux on 0 < z < d projected on Z_j, with the caisson-wall data
+/// below l2) and the tower-wall condition projected on Y_l R_e dz. Unlike the single-domain sum (66a), whose
+/// expansion about the axis converges only for r > r2 (the roof edge is a 270-degree corner), this converges
+/// like the eigenfunction-matching reference solvers, with well-conditioned systems.
+class MatchedSolver {
+ public:
+  /// True when the geometry has the shape above (otherwise the single-domain method applies).
+  static bool applicable(const TowerGeometry& geometry);
+  /// q: region-I evanescent terms (q + 1 functions); region II gets max(8, round((q + 1) h / d)).
+  MatchedSolver(const TowerGeometry& geometry, int order, Surface surface, double omega, int q, int points,
+                double max_piece);
+  /// Fills out[i], i = 0..modes-1, with the wall data times stretch at height z (W_i(z) for the horizontal
+  /// problem, -R_e'(z) for heave).
+  using WallData = std::function<void(double z, double* out)>;
+  struct Result {
+    Eigen::MatrixXcd coefficients;         // [alpha (region I); beta; gamma (region II)] x modes
+    Eigen::VectorXd roof_scale;            // s_i: roof data s_i q_m(r), q_1 = -r, q_0 = 1
+    Eigen::MatrixXcd form;                 // F_ik = \int_Gamma phi_k g_i r dl
+    Eigen::VectorXcd far_field_amplitude;  // a_k: phi_k -> a_k Z_0(z) H_m(K r)
+    double residual = 0, condition = 0;
+    Eigen::VectorXd boundary_error;  // walls (the roof is exact), as for the single-domain solution
+  };
+  Result solve(const WallData& wall, int modes, const Eigen::VectorXd& roof_scale) const;
+  /// phi_k on the wetted wall at height z (r = R_e(z, side); region I below l2, region II above).
+  std::complex<double> wall_potential(const Result& result, int mode, double z, Side side) const;
+  int region1() const { return exterior_.size(); }
+  int region2() const { return layer_.size(); }
+  const FunctionSet& exterior() const { return exterior_; }
+
+ private:
+  void layer_radial(double r, double* F, double* dF, double* G, double* dG) const;
+  void particular(double r, double z, double& p, double& pr, double& pz) const;
+  const TowerGeometry& geometry_;
+  int m_, points_;
+  Surface surface_;
+  double omega_, K_ = 0, d_, l2_, h_, r1_, r2_, ra_, max_piece_;
+  FunctionSet exterior_, layer_;
+  bool prop0_ = false;
+  double nF0_ = 1, nG0_ = 1;
+  std::vector<double> ie_ref_, ke_ref_;
+};
 }  // namespace trefftz
 
 class TrefftzExternal final : public ExternalWater {
@@ -203,6 +266,9 @@ class TrefftzExternal final : public ExternalWater {
  private:
   struct Solved;
   Solved solve(double omega) const;
+  bool matched() const;  // variant "matched" on a geometry with a caisson roof
+  std::pair<std::unique_ptr<trefftz::MatchedSolver>, trefftz::MatchedSolver::Result> solve_matched(
+      double omega, Eigen::VectorXd& roof) const;
   Eigen::MatrixXd mode_data(const std::vector<trefftz::Node>& nodes) const;
 
   Model model_;

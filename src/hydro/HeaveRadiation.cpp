@@ -58,6 +58,8 @@ HeaveRadiation::HeaveRadiation(const TowerGeometry& geometry, const HeaveOptions
     : model_(geometry.model()), geometry_(model_), options_(options) {
   if (!model_.has_sea()) throw InputError("HeaveRadiation", "environment.sea_depth", "0", "needs sea water");
   if (options_.q3 < 1) throw InputError("HeaveOptions", "q3", std::to_string(options_.q3), "must be >= 1");
+  if (options_.method != "single" && options_.method != "matched")
+    throw InputError("HeaveOptions", "method", options_.method, "must be \"single\" or \"matched\"");
 }
 
 HeaveRadiationResult HeaveRadiation::radiation(double omega) const {
@@ -68,6 +70,28 @@ HeaveRadiationResult HeaveRadiation::radiation(double omega) const {
   const double d = model_.environment.sea_depth;
   const Surface surface = std::isinf(omega) ? Surface::ZeroPotential : Surface::Waves;
   // (35a): order 0, normalised at r3
+  if (options_.method == "matched" && trefftz::MatchedSolver::applicable(geometry_)) {
+    // Two subdomains; the wall data is -R_e' (0 on the caisson wall), the roof data 1 (roof scale 1).
+    const trefftz::MatchedSolver ms(geometry_, 0, surface, omega, options_.q3, options_.quadrature_points,
+                                    options_.max_piece);
+    const auto wall = [this](double z, double* out) { out[0] = -geometry_.outer_slope(z); };
+    const auto res = ms.solve(wall, 1, Eigen::VectorXd::Ones(1));
+    const cd Z = -2.0 * kPi * rho * res.form(0, 0);  // (41)
+    HeaveRadiationResult r;
+    r.omega = omega;
+    r.wave_number = ms.exterior().wave_number();
+    r.added_mass = Z.real();
+    r.residual = res.residual;
+    r.condition = res.condition;
+    r.boundary_error = res.boundary_error(0);
+    if (surface == Surface::Waves) {
+      r.damping = omega * Z.imag();
+      r.far_field_amplitude = res.far_field_amplitude(0);
+      r.damping_far_field =
+          4.0 * rho * omega * waves::propagating_norm(r.wave_number, d) * std::norm(r.far_field_amplitude);
+    }
+    return r;
+  }
   const trefftz::FunctionSet f(0, surface, omega, g, d, options_.q3, geometry_.r3());
   const double K = f.wave_number();
   const auto nodes =
@@ -76,15 +100,16 @@ HeaveRadiationResult HeaveRadiation::radiation(double omega) const {
   Eigen::MatrixXd data(static_cast<int>(nodes.size()), 1);
   for (std::size_t i = 0; i < nodes.size(); ++i) data(static_cast<int>(i), 0) = nodes[i].n_z;
   const trefftz::Assembly a = trefftz::assemble(f, nodes);
-  const trefftz::GalerkinSolution sol = trefftz::solve_galerkin(a, data);  // (38)
-  const cd F = trefftz::boundary_form(sol)(0, 0);                          // sum_j C_j p_j
-  const cd Z = -2.0 * kPi * rho * F;                                       // (41)
+  const trefftz::GalerkinSolution sol = trefftz::solve_galerkin(a, data, options_.regularisation);  // (38)
+  const cd F = trefftz::boundary_form(sol)(0, 0);  // sum_j C_j p_j
+  const cd Z = -2.0 * kPi * rho * F;               // (41)
   HeaveRadiationResult r;
   r.omega = omega;
   r.wave_number = K;
   r.added_mass = Z.real();
   r.residual = sol.residual;
   r.backward_error = sol.backward_error;
+  r.filtered = sol.filtered;
   r.condition = sol.condition;
   r.boundary_error = trefftz::boundary_error(a, data, sol.coefficients)(0);
   if (surface == Surface::Waves) {

@@ -27,21 +27,27 @@
 namespace monotower {
 
 struct HeaveOptions {
-  int q3 = 30;                 // evanescent terms
-  int quadrature_points = 16;  // Gauss points per piece of the wetted surface
-  double max_piece = 10.0;     // m
+  int q3 = 30;                    // evanescent terms
+  int quadrature_points = 16;     // Gauss points per piece of the wetted surface
+  double max_piece = 10.0;        // m
+  double regularisation = 1e-13;  // Tikhonov filter lambda / s_max of the scaled Galerkin system
+  /// "single": the single-domain sum (35a) with the Galerkin system (38), as the paper (default);
+  /// "matched": two subdomains matched at r = r2 above the caisson roof (trefftz::MatchedSolver), which
+  /// converges where (35a) does not (falls back to "single" on a geometry without a roof).
+  std::string method = "single";
   /// q3 = discretisation.heave_trefftz, quadrature_points, quadrature_max_piece of the model.
   static HeaveOptions from_model(const Model& model);
 };
 
 struct HeaveRadiationResult {
-  double omega = 0;                                        // rad/s (+inf: psi = 0 on z = d)
-  double wave_number = 0;                                  // K of (36a), 1/m
-  double added_mass = 0;                                   // A33, kg (41)
-  double damping = 0;                                      // B33 near field (pressure integral), kg/s
-  double damping_far_field = 0;                            // B33 = 4 rho omega N0 |a|^2 (energy flux), kg/s
-  std::complex<double> far_field_amplitude;                // a: phi -> a Z_0(z) H0(K r), m^2/s per m/s
-  double residual = 0, backward_error = 0, condition = 0;  // of the Galerkin solve (ExternalTrefftz.hpp)
+  double omega = 0;                          // rad/s (+inf: psi = 0 on z = d)
+  double wave_number = 0;                    // K of (36a), 1/m
+  double added_mass = 0;                     // A33, kg (41)
+  double damping = 0;                        // B33 near field (pressure integral), kg/s
+  double damping_far_field = 0;              // B33 = 4 rho omega N0 |a|^2 (energy flux), kg/s
+  std::complex<double> far_field_amplitude;  // a: phi -> a Z_0(z) H0(K r), m^2/s per m/s
+  double residual = 0, backward_error = 0, condition = 0;
+  int filtered = 0;  // of the Galerkin solve (ExternalTrefftz.hpp): singular directions damped by the filter
   double boundary_error = 0;  // rms(d phi/dn - data) / rms(data) on the wetted surface
 };
 
