@@ -353,13 +353,13 @@ TEST_CASE("Trefftz external, matched variant: Draugen convergence and smoothness
 }
 
 TEST_CASE("Trefftz external: Draugen model, conditioning and definiteness", "[trefftz][hydro]") {
-  // models/draugen.toml (Q = 25, q2 = 40), single-domain sum. The Galerkin systems are scaled to unit diagonal
-  // and solved by the SVD with a Tikhonov filter (lambda = 1e-13 s_max; no direction is filtered at q2 = 40,
-  // where the condition is 1e9): backward error below 1e-13; A(omega), A(0), A(inf) symmetric positive
-  // semi-definite to round-off (smallest eigenvalue > -1e-12 of the largest; the caisson entries are ~1e5
-  // times the tower's); the near-field B of the truncated sum is positive semi-definite to 1e-8 (measured
-  // -7.8e-9 at T = 1.55 s; tolerance 1e-6); near- and far-field B agree on every diagonal entry to 1 %
-  // (measured < 1e-3 at T = 1.55 .. 6 s).
+  // models/draugen.toml (Q = 25, q2 = 40), single-domain sum. The Galerkin systems are scaled to unit
+  // diagonal and solved by the SVD with a Tikhonov filter (lambda = 1e-11 s_max; no direction is filtered at
+  // q2 = 40, where the condition is 1e9): backward error below 1e-13; A(omega), A(0), A(inf) symmetric
+  // positive semi-definite to round-off (smallest eigenvalue > -1e-12 of the largest; the caisson entries are
+  // ~1e5 times the tower's); the near-field B of the truncated sum is positive semi-definite to 1e-8
+  // (measured -7.8e-9 at T = 1.55 s; tolerance 1e-6); near- and far-field B agree on every diagonal entry to
+  // 1 % (measured < 1e-3 at T = 1.55 .. 6 s).
   const Setup s = draugen();
   REQUIRE(s.basis->size() == 25);
   const TrefftzExternal ext(*s.geometry, *s.basis, TrefftzOptions::from_model(s.model));

@@ -869,6 +869,16 @@ void MatchedSolver::particular(double r, double z, double& p, double& pr, double
   }
 }
 
+namespace {
+// Real times complex matrix product as two real products (Eigen would otherwise promote A to complex).
+Eigen::MatrixXcd rc_mul(const Eigen::MatrixXd& A, const Eigen::MatrixXcd& X) {
+  Eigen::MatrixXcd out(A.rows(), X.cols());
+  out.real() = A * X.real();
+  out.imag() = A * X.imag();
+  return out;
+}
+}  // namespace
+
 MatchedSolver::Result MatchedSolver::solve(const WallData& wall, int modes,
                                            const Eigen::VectorXd& roof_scale) const {
   using Mat = Eigen::MatrixXd;
@@ -1002,11 +1012,10 @@ MatchedSolver::Result MatchedSolver::solve(const WallData& wall, int modes,
 
   // Generalised forces F_ik = \int_Gamma phi_k g_i r dl: caisson wall (region I at r2), tower wall and
   // roof (region II with the particular part s_k p).
-  const Eigen::MatrixXcd phic = Zc.cast<cd>() * Xa;  // R_j(r2) = 1
-  const Eigen::MatrixXcd phit =
-      VtF.cast<cd>() * Xb + VtG.cast<cd>() * Xg + (ptw * roof_scale.transpose()).cast<cd>();
-  out.form = (gc.transpose() * (r2_ * wc).asDiagonal()).cast<cd>() * phic +
-             (gt.transpose() * wt.asDiagonal()).cast<cd>() * phit;
+  const Eigen::MatrixXcd phic = rc_mul(Zc, Xa);  // R_j(r2) = 1
+  const Eigen::MatrixXcd phit = rc_mul(VtF, Xb) + rc_mul(VtG, Xg) + (ptw * roof_scale.transpose()).cast<cd>();
+  out.form =
+      rc_mul(gc.transpose() * (r2_ * wc).asDiagonal(), phic) + rc_mul(gt.transpose() * wt.asDiagonal(), phit);
   Vec Yr(NII), dYr(NII);
   layer_.vertical(0.0, Yr.data(), dYr.data());  // Y_l on the roof
   Mat VrF(Nr, NII), VrG(Nr, NII);
@@ -1024,14 +1033,13 @@ MatchedSolver::Result MatchedSolver::solve(const WallData& wall, int modes,
       qr_(p) = m_ == 0 ? 1.0 : -r;  // roof data per unit roof scale
     }
   }
-  const Eigen::MatrixXcd phir =
-      VrF.cast<cd>() * Xb + VrG.cast<cd>() * Xg + (pr_ * roof_scale.transpose()).cast<cd>();
-  out.form += (roof_scale * (wr.cwiseProduct(qr_)).transpose()).cast<cd>() * phir;
+  const Eigen::MatrixXcd phir = rc_mul(VrF, Xb) + rc_mul(VrG, Xg) + (pr_ * roof_scale.transpose()).cast<cd>();
+  out.form += rc_mul(roof_scale * (wr.cwiseProduct(qr_)).transpose(), phir);
 
   // Body-condition error on the walls (the roof condition holds exactly), relative to the data.
-  const Eigen::MatrixXcd ec = (Zc.cast<cd>() * (dRv.asDiagonal() * Xa)) - gc.cast<cd>();
+  const Eigen::MatrixXcd ec = rc_mul(Zc, dRv.asDiagonal() * Xa) - gc.cast<cd>();
   const Eigen::MatrixXcd et =
-      DtF.cast<cd>() * Xb + DtG.cast<cd>() * Xg + (pntw * roof_scale.transpose()).cast<cd>() - gt.cast<cd>();
+      rc_mul(DtF, Xb) + rc_mul(DtG, Xg) + (pntw * roof_scale.transpose() - gt).cast<cd>();
   out.boundary_error = Vec(modes);
   const Vec wts = wt.cwiseQuotient(st);
   for (int i = 0; i < modes; ++i) {
@@ -1210,8 +1218,8 @@ TrefftzExternal::solve_matched(double omega, Eigen::VectorXd& roof) const {
   const int Q = basis_.size();
   Eigen::VectorXd v, d1, d2;
   basis_.evaluate_all(model_.tower.caisson_height, v, roof, d2);  // roof data -r xi_i'(l2): scale xi_i'(l2)
-  const auto wall = [this, Q](double z, double* out) {
-    Eigen::VectorXd a, b, c;
+  const auto wall = [this, Q, a = Eigen::VectorXd(), b = Eigen::VectorXd(), c = Eigen::VectorXd()](
+                        double z, double* out) mutable {
     basis_.evaluate_all(z, a, b, c);
     for (int i = 0; i < Q; ++i) out[i] = a(i);  // (46c) times stretch: W on the walls
   };

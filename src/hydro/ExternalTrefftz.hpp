@@ -42,7 +42,7 @@ struct TrefftzOptions {
   std::string variant = "outgoing";
   /// Tikhonov filter lambda = regularisation * s_max in the SVD solve of the scaled Galerkin system
   /// (ExternalTrefftz.cpp, scaled_solve): no effect on directions with s >> lambda, keeps A(omega) smooth.
-  double regularisation = 1e-13;
+  double regularisation = 1e-11;
   /// q2 = discretisation.external_trefftz, quadrature_points, quadrature_max_piece of the model.
   static TrefftzOptions from_model(const Model& model);
 };
@@ -179,12 +179,12 @@ struct GalerkinSolution {
 /// Symmetric diagonal scaling to unit diagonal, then the SVD with a Tikhonov filter lambda = tau s_max
 /// (for the real limit problems -M is a Gram matrix of the Dirichlet form, positive definite). Throws
 /// NumericalError if the result is not finite or leaves a residual above 1e-3 of the data.
-GalerkinSolution solve_galerkin(const Assembly& assembly, const Eigen::MatrixXd& data, double tau = 1e-13);
+GalerkinSolution solve_galerkin(const Assembly& assembly, const Eigen::MatrixXd& data, double tau = 1e-11);
 /// The paper's variant (Waves only): real (67) on {Re(beta phi_0), phi_j} (beta = H_m(K r3)/H_m'(K r3), i.e.
 /// the printed (J'J + Y'Y)/(J'^2 + Y'^2) function of (66a)) for psi, then (39) for the evanescent
 /// coefficients of psibar with the same real c0; returned in the complex form above.
 GalerkinSolution solve_galerkin_paper(const Assembly& assembly, const FunctionSet& functions,
-                                      const Eigen::MatrixXd& data, double tau = 1e-13);
+                                      const Eigen::MatrixXd& data, double tau = 1e-11);
 /// F_ik = \int_Gamma phi_k g_i r dl = (P^T C)_ik, modes x modes.
 Eigen::MatrixXcd boundary_form(const GalerkinSolution& solution);
 /// Per mode: rms over Gamma (weight r dl) of d phi/dn - g, relative to rms(g).

@@ -30,7 +30,7 @@ struct HeaveOptions {
   int q3 = 30;                    // evanescent terms
   int quadrature_points = 16;     // Gauss points per piece of the wetted surface
   double max_piece = 10.0;        // m
-  double regularisation = 1e-13;  // Tikhonov filter lambda / s_max of the scaled Galerkin system
+  double regularisation = 1e-11;  // Tikhonov filter lambda / s_max of the scaled Galerkin system
   /// "single": the single-domain sum (35a) with the Galerkin system (38), as the paper (default);
   /// "matched": two subdomains matched at r = r2 above the caisson roof (trefftz::MatchedSolver), which
   /// converges where (35a) does not (falls back to "single" on a geometry without a roof).
