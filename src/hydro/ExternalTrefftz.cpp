@@ -218,21 +218,22 @@ void k01_cf2(double x, double& k0e, double& k1e) {
   k1e = k0e * (x + 0.5 - h) / x;
 }
 
-// Chebyshev tables of sqrt(x) e^x K_{0,1}(x) on [2,4], [4,8], [8,16], [16,32] (degree 26 each: the nearest
-// singularity, x = 0, puts the Bernstein ellipse at rho = 5.8, so the error is ~5.8^-26 ~ 1e-20), built once.
-struct K01Tables {
+// Chebyshev tables of sqrt(x) f_{0,1}(x) for a pair of scaled Bessel functions on [2,4], [4,8], [8,16],
+// [16,32] (degree 26 each: the nearest singularity, x = 0, puts the Bernstein ellipse at rho = 5.8, so the
+// error is ~5.8^-26 ~ 1e-20), built once from the slower reference evaluation `pair`.
+struct ChebyshevPairTables {
   static constexpr int kPieces = 4, kDegree = 27;
   double c0[kPieces][kDegree], c1[kPieces][kDegree];
-  K01Tables() {
+  explicit ChebyshevPairTables(void (*pair)(double, double&, double&)) {
     for (int p = 0; p < kPieces; ++p) {
       const double a = 2.0 * std::ldexp(1.0, p), b = 2.0 * a;
       double f0[kDegree], f1[kDegree];
       for (int k = 0; k < kDegree; ++k) {
         const double t = std::cos(kPi * (k + 0.5) / kDegree), x = 0.5 * (a + b) + 0.5 * (b - a) * t;
-        double k0e, k1e;
-        k01_cf2(x, k0e, k1e);
-        f0[k] = std::sqrt(x) * k0e;
-        f1[k] = std::sqrt(x) * k1e;
+        double v0, v1;
+        pair(x, v0, v1);
+        f0[k] = std::sqrt(x) * v0;
+        f1[k] = std::sqrt(x) * v1;
       }
       for (int j = 0; j < kDegree; ++j) {
         double s0 = 0.0, s1 = 0.0;
@@ -247,9 +248,10 @@ struct K01Tables {
     }
   }
 };
+using K01Tables = ChebyshevPairTables;  // sqrt(x) e^x K_{0,1}(x), from Steed's continued fraction
 
 const K01Tables& k01_tables() {
-  static const K01Tables tables;
+  static const K01Tables tables(k01_cf2);
   return tables;
 }
 }  // namespace
@@ -335,37 +337,10 @@ void i01_series(double x, double& i0e, double& i1e) {
   i1e = 0.5 * x * s1 * e;
 }
 
-// Chebyshev tables of sqrt(x) e^{-x} I_{0,1}(x) on [2,4], [4,8], [8,16], [16,32], as for K above.
-struct I01Tables {
-  static constexpr int kPieces = 4, kDegree = 27;
-  double c0[kPieces][kDegree], c1[kPieces][kDegree];
-  I01Tables() {
-    for (int p = 0; p < kPieces; ++p) {
-      const double a = 2.0 * std::ldexp(1.0, p), b = 2.0 * a;
-      double f0[kDegree], f1[kDegree];
-      for (int k = 0; k < kDegree; ++k) {
-        const double t = std::cos(kPi * (k + 0.5) / kDegree), x = 0.5 * (a + b) + 0.5 * (b - a) * t;
-        double i0e, i1e;
-        i01_series(x, i0e, i1e);
-        f0[k] = std::sqrt(x) * i0e;
-        f1[k] = std::sqrt(x) * i1e;
-      }
-      for (int j = 0; j < kDegree; ++j) {
-        double s0 = 0.0, s1 = 0.0;
-        for (int k = 0; k < kDegree; ++k) {
-          const double w = std::cos(kPi * j * (k + 0.5) / kDegree);
-          s0 += f0[k] * w;
-          s1 += f1[k] * w;
-        }
-        c0[p][j] = 2.0 * s0 / kDegree;
-        c1[p][j] = 2.0 * s1 / kDegree;
-      }
-    }
-  }
-};
+using I01Tables = ChebyshevPairTables;  // sqrt(x) e^{-x} I_{0,1}(x), from the power series
 
 const I01Tables& i01_tables() {
-  static const I01Tables tables;
+  static const I01Tables tables(i01_series);
   return tables;
 }
 }  // namespace

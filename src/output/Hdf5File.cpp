@@ -127,30 +127,24 @@ void Hdf5File::write_strings(const std::string& name, const std::vector<std::str
   if (!description.empty()) put_string_attribute(ds, "description", description);
 }
 
-void Hdf5File::attribute(const std::string& object, const std::string& key, const std::string& value) {
-  if (object == "/" || object.empty()) {
-    H5::Group g = file_->openGroup("/");
-    put_string_attribute(g, key, value);
-  } else if (file_->childObjType(object) == H5O_TYPE_GROUP) {
-    H5::Group g = file_->openGroup(object);
-    put_string_attribute(g, key, value);
+// Applies `put` to the group or dataset named `object` ("/" or "" for the root).
+template <class Put>
+static void on_object(H5::H5File& file, const std::string& object, const Put& put) {
+  if (object == "/" || object.empty() || file.childObjType(object) == H5O_TYPE_GROUP) {
+    H5::Group g = file.openGroup(object.empty() ? "/" : object);
+    put(g);
   } else {
-    H5::DataSet d = file_->openDataSet(object);
-    put_string_attribute(d, key, value);
+    H5::DataSet d = file.openDataSet(object);
+    put(d);
   }
 }
 
+void Hdf5File::attribute(const std::string& object, const std::string& key, const std::string& value) {
+  on_object(*file_, object, [&](H5::H5Object& o) { put_string_attribute(o, key, value); });
+}
+
 void Hdf5File::attribute(const std::string& object, const std::string& key, double value) {
-  if (object == "/" || object.empty()) {
-    H5::Group g = file_->openGroup("/");
-    put_double_attribute(g, key, value);
-  } else if (file_->childObjType(object) == H5O_TYPE_GROUP) {
-    H5::Group g = file_->openGroup(object);
-    put_double_attribute(g, key, value);
-  } else {
-    H5::DataSet d = file_->openDataSet(object);
-    put_double_attribute(d, key, value);
-  }
+  on_object(*file_, object, [&](H5::H5Object& o) { put_double_attribute(o, key, value); });
 }
 
 void Hdf5File::commit() {
