@@ -15,52 +15,21 @@
 #include <vector>
 
 #include "model/ModelFile.hpp"
+#include "support/CliRun.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using cli_run::read_file;
+using cli_run::replaced;
+using cli_run::Run;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path work_dir() {
-  const fs::path dir = fs::path(MONOTOWER_BINARY).parent_path() / "test_model_input_files";
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path work_dir() { return cli_run::work_dir("test_model_input_files"); }
 
 std::string draugen_text() { return read_file(fs::path(MONOTOWER_SOURCE_DIR) / "models" / "draugen.toml"); }
 
-// Replaces the one occurrence of `from` (the test fails if it is not there exactly once).
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  REQUIRE(text.find(from, at + 1) == std::string::npos);
-  return text.replace(at, from.size(), to);
-}
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `monotower eigen FILE ARGS...`; arguments are single-quoted for the shell.
 Run run_eigen(const fs::path& file, const std::vector<std::string>& args = {}) {
-  const fs::path out = fs::path(file).replace_extension(".out"),
-                 err = fs::path(file).replace_extension(".err");
-  std::string cmd = "'" + std::string(MONOTOWER_BINARY) + "' eigen '" + file.string() + "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
+  return cli_run::run("eigen", file, args);
 }
 
 fs::path write_model(const std::string& name, const std::string& text) {
@@ -69,22 +38,9 @@ fs::path write_model(const std::string& name, const std::string& text) {
   return p;
 }
 
-// Exit code 2 and exactly one line on stderr holding every fragment (file, key, value, rule).
 void check_bad_input(const std::string& name, const std::string& text,
                      const std::vector<std::string>& fragments, const std::vector<std::string>& args = {}) {
-  const fs::path file = write_model(name, text);
-  const Run r = run_eigen(file, args);
-  INFO("stderr: " << r.err);
-  CHECK(r.code == 2);
-  REQUIRE(!r.err.empty());
-  CHECK(r.err.back() == '\n');
-  CHECK(r.err.find('\n') == r.err.size() - 1);  // one line
-  CHECK(r.err.find(file.string()) != std::string::npos);
-  for (const auto& f : fragments) {
-    INFO("expected fragment: " << f);
-    CHECK(r.err.find(f) != std::string::npos);
-  }
-  std::cout << name << ": exit " << r.code << ", " << r.err;
+  cli_run::check_bad_input("eigen", write_model(name, text), fragments, args);
 }
 
 std::vector<double> json_array(const std::string& json, const std::string& key) {
