@@ -13,6 +13,13 @@ namespace monotower {
 namespace fs = std::filesystem;
 
 namespace {
+// The attribute `key` of a group ("/" included) or a dataset.
+H5::Attribute open_attribute(H5::H5File& file, const std::string& object, const std::string& key) {
+  if (object == "/" || file.childObjType(object) == H5O_TYPE_GROUP)
+    return file.openGroup(object).openAttribute(key);
+  return file.openDataSet(object).openAttribute(key);
+}
+
 void put_string_attribute(H5::H5Object& obj, const std::string& key, const std::string& value) {
   H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
   H5::DataSpace scalar(H5S_SCALAR);
@@ -215,11 +222,7 @@ std::vector<std::string> Hdf5Reader::read_strings(const std::string& name) const
 
 std::string Hdf5Reader::attribute_string(const std::string& object, const std::string& key) const {
   try {
-    H5::Attribute a;
-    if (object == "/" || file_->childObjType(object) == H5O_TYPE_GROUP)
-      a = file_->openGroup(object).openAttribute(key);
-    else
-      a = file_->openDataSet(object).openAttribute(key);
+    H5::Attribute a = open_attribute(*file_, object, key);
     H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
     std::string out;
     a.read(type, out);
@@ -231,11 +234,7 @@ std::string Hdf5Reader::attribute_string(const std::string& object, const std::s
 
 double Hdf5Reader::attribute_double(const std::string& object, const std::string& key) const {
   try {
-    H5::Attribute a;
-    if (object == "/" || file_->childObjType(object) == H5O_TYPE_GROUP)
-      a = file_->openGroup(object).openAttribute(key);
-    else
-      a = file_->openDataSet(object).openAttribute(key);
+    H5::Attribute a = open_attribute(*file_, object, key);
     double v = 0;
     a.read(H5::PredType::NATIVE_DOUBLE, &v);
     return v;
