@@ -109,6 +109,65 @@ std::string eigen_report_json(const EigenReport& r) {
   return o.str();
 }
 
+namespace {
+
+// Figures 6-7: the coupled modes (W_c(z), free surface) scaled so that the wave elevation at the shaft wall
+// is +1 m at y = +r0. The sloshing coordinates beta_k of (58) give the elevation zeta(r) sin(theta) with
+// zeta(r) = sum_k kappa_k beta_k f_k(r) (kinematic condition on the mean free surface; E_A, E_B of
+// SloshingModes.hpp), f_k(r0) = 1, so the wall elevation is sum_k kappa_k beta_k.
+void write_coupled_modes(Hdf5File& f, const EigenAnalysis& an, const std::vector<Mode>& modes,
+                         const std::vector<double>& z) {
+  const SloshingModes& s = an.sloshing();
+  const int nc = static_cast<int>(modes.size()), qs = s.count(), nr = 101;
+  const double r0 = s.radius();
+  std::vector<double> r(nr);
+  for (int i = 0; i < nr; ++i) r[static_cast<std::size_t>(i)] = r0 * i / (nr - 1);
+  Eigen::MatrixXd w(nc, static_cast<Eigen::Index>(z.size())), eta(nc, nr), amp(nc, qs);
+  std::vector<double> periods, share, wall_before, scaled_by_wall;
+  std::vector<std::string> kinds;
+  for (int k = 0; k < nc; ++k) {
+    const Mode& m = modes[static_cast<std::size_t>(k)];
+    Eigen::VectorXd e(qs);  // wall elevation of sloshing mode n in the mode as found (max |W| = 1 m)
+    for (int n = 0; n < qs; ++n) e(n) = s.kappa(n) * m.sloshing(n);
+    const double wall = e.sum();
+    // A mode without any free-surface motion (no coupling) keeps max |W| = 1 m.
+    const bool by_wall = std::abs(wall) > 1e-12;
+    const double c = by_wall ? 1.0 / wall : 1.0;
+    periods.push_back(m.period), share.push_back(m.sloshing_energy_share), kinds.push_back(m.kind);
+    wall_before.push_back(wall), scaled_by_wall.push_back(by_wall ? 1.0 : 0.0);
+    const auto v = an.deflection(m.weights, z);
+    for (std::size_t i = 0; i < z.size(); ++i) w(k, static_cast<Eigen::Index>(i)) = c * v[i];
+    amp.row(k) = c * e.transpose();
+    for (int i = 0; i < nr; ++i) {
+      double zeta = 0;
+      for (int n = 0; n < qs; ++n) zeta += amp(k, n) * s.surface_shape(n, r[static_cast<std::size_t>(i)]);
+      eta(k, i) = zeta;
+    }
+  }
+  f.write("/coupled/periods", periods, "s", "coupled structure-sloshing eigenperiods T_ck of (58)");
+  f.write_strings("/coupled/kinds", kinds, "structural | sloshing | mixed (README: classification rule)");
+  f.write("/coupled/sloshing_energy_share", share, "1", "kinetic-energy share of the sloshing modes");
+  f.write("/coupled/z", z, "m", "vertical coordinate above the seabed of /coupled/mode_shapes");
+  f.write("/coupled/mode_shapes", w, "m",
+          "W_c(z) per coupled mode (rows) on /coupled/z, scaled so that the wave elevation at the shaft wall "
+          "is 1 m (figure 7)");
+  f.write("/coupled/sloshing_amplitudes", amp, "m",
+          "wall elevation kappa_n beta_n of natural sloshing mode n (columns) per coupled mode (rows), same "
+          "scaling; the row sums are 1 m");
+  f.write("/coupled/free_surface/r", r, "m", "radius on the mean inner free surface, 0..r0");
+  f.write("/coupled/free_surface/elevation", eta, "m",
+          "free-surface elevation zeta(r) per coupled mode (rows) in the Oyz plane at y = +r, theta = pi/2; "
+          "F(-y) = -F(y); zeta(r0) = 1 m (figure 7)");
+  f.attribute("/coupled/free_surface", "surface_height", s.surface());
+  f.attribute("/coupled/free_surface", "surface_height_units", std::string("m"));
+  f.write("/coupled/wall_elevation_unscaled", wall_before, "m",
+          "wall elevation of each mode before scaling, when max |W| = 1 m");
+  f.write("/coupled/scaled_by_wall_elevation", scaled_by_wall, "1",
+          "1: scaled to a 1-m wall elevation; 0: no free-surface motion, max |W| = 1 m");
+}
+
+}  // namespace
+
 void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const EigenReport& r) {
   const double L = an.model().tower.length;
   std::vector<double> z;
@@ -150,8 +209,13 @@ void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const Ei
     f.write("/eigen/coupled_modes", shapes(r.coupled), "m^-1/2",
             "structural component W_c(z) per coupled mode on /grid/z, int W^2 dz = 1");
   }
+  if (!r.coupled.empty()) write_coupled_modes(f, an, r.coupled, z);
   f.write("/eigen/heave_dry_period", std::vector<double>{r.heave_dry_period}, "s",
           "dry heave period T0 of (40)");
+  f.write("/eigen/heave_period", std::vector<double>{r.heave_period}, "s",
+          "heave period T_c0, the root of (40) with A33 (NaN without heave added mass)");
+  f.write("/eigen/heave_added_mass_ratio", std::vector<double>{r.heave_added_mass_ratio}, "1",
+          "A33 / (M_p + M_b + M_l) at T_c0");
   f.write("/basis/size", std::vector<double>{double(r.basis_size)}, "1", an.basis().description());
   f.commit();
 }

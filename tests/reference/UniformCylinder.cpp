@@ -268,11 +268,12 @@ RadiationCoefficients UniformCylinder::high_frequency_limit(const std::vector<Mo
   return solve(SurfaceCondition::kZeroPotential, std::numeric_limits<double>::infinity(), modes);
 }
 
-RadiationCoefficients UniformCylinder::solve(SurfaceCondition condition, double omega,
-                                             const std::vector<ModeShape>& modes) const {
+void UniformCylinder::expansion(SurfaceCondition condition, double omega, const std::vector<ModeShape>& modes,
+                                std::vector<detail::VerticalMode>& vm, Eigen::MatrixXd& c,
+                                Eigen::VectorXcd& R) const {
   using detail::VerticalMode;
   const double K = (condition == SurfaceCondition::kWaves) ? omega * omega / g_ : 0.0;
-  const auto vm = detail::vertical_modes(condition, K, 0.0, d_, options_.modes);
+  vm = detail::vertical_modes(condition, K, 0.0, d_, options_.modes);
   const int nz = static_cast<int>(vm.size());
   const int nm = static_cast<int>(modes.size());
   const double kmax = vm.back().k;
@@ -280,14 +281,14 @@ RadiationCoefficients UniformCylinder::solve(SurfaceCondition condition, double 
   const auto q = detail::composite_gauss(0.0, d_, std::min(d_ / 8.0, 4.0 * kPi / kmax), top_rate);
 
   // c_j^(m) = (1/d) \int_0^d W_m Z_j dz
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(nz, nm);
+  c = Eigen::MatrixXd::Zero(nz, nm);
   for (std::size_t p = 0; p < q.z.size(); ++p) {
     Eigen::VectorXd wv(nm);
     for (int m = 0; m < nm; ++m) wv(m) = modes[m].w(q.z[p]);
     for (int j = 0; j < nz; ++j) c.row(j) += (q.w[p] * vm[j](q.z[p]) / d_) * wv.transpose();
   }
   // R_j(a) with R_j'(a) = 1
-  Eigen::VectorXcd R(nz);
+  R = Eigen::VectorXcd(nz);
   for (int j = 0; j < nz; ++j) {
     const double k = vm[j].k;
     switch (vm[j].kind) {
@@ -305,6 +306,31 @@ RadiationCoefficients UniformCylinder::solve(SurfaceCondition condition, double 
         break;
     }
   }
+}
+
+std::vector<std::complex<double>> UniformCylinder::wall_potential(double omega, const ModeShape& mode,
+                                                                  const std::vector<double>& z) const {
+  std::vector<detail::VerticalMode> vm;
+  Eigen::MatrixXd c;
+  Eigen::VectorXcd R;
+  expansion(omega > 0 ? SurfaceCondition::kWaves : SurfaceCondition::kRigidLid, omega, {mode}, vm, c, R);
+  std::vector<std::complex<double>> phi;
+  for (double s : z) {
+    std::complex<double> p = 0.0;  // phi(a, z) = sum_j c_j Z_j(z) R_j(a)
+    for (std::size_t j = 0; j < vm.size(); ++j) p += c(static_cast<Eigen::Index>(j), 0) * vm[j](s) * R(j);
+    phi.push_back(p);
+  }
+  return phi;
+}
+
+RadiationCoefficients UniformCylinder::solve(SurfaceCondition condition, double omega,
+                                             const std::vector<ModeShape>& modes) const {
+  std::vector<detail::VerticalMode> vm;
+  Eigen::MatrixXd c;
+  Eigen::VectorXcd R;
+  expansion(condition, omega, modes, vm, c, R);
+  const int nz = static_cast<int>(vm.size());
+  const int nm = static_cast<int>(modes.size());
   Eigen::MatrixXcd I = Eigen::MatrixXcd::Zero(nm, nm);  // I(m, n)
   for (int j = 0; j < nz; ++j)
     I += (a_ * d_ * R(j)) * (c.row(j).transpose() * c.row(j)).cast<std::complex<double>>();

@@ -188,10 +188,19 @@ class UniformCylinder {
   /// Closed-form surge damping 8 rho omega sinh^2(kd) / (k^3 (2kd + sinh 2kd) |H_1'(ka)|^2), kg/s.
   double surge_damping_closed_form(double omega) const;
 
+  /// phi_n(a, z) on the wall at the heights z (per unit velocity amplitude, m): the series
+  /// sum_j c_j Z_j(z) R_j(a) above; omega > 0 (waves) or omega = 0 (rigid lid). The added-mass component of
+  /// the paper is psi = Re phi, the damping component psibar = -Im phi.
+  std::vector<std::complex<double>> wall_potential(double omega, const ModeShape& mode,
+                                                   const std::vector<double>& z) const;
+
   double radius() const { return a_; }
   double depth() const { return d_; }
 
  private:
+  /// The vertical modes, the coefficients c_j^(m) (rows j, columns m) and R_j(a) of the series above.
+  void expansion(SurfaceCondition condition, double omega, const std::vector<ModeShape>& modes,
+                 std::vector<detail::VerticalMode>& vm, Eigen::MatrixXd& c, Eigen::VectorXcd& R) const;
   RadiationCoefficients solve(SurfaceCondition condition, double omega,
                               const std::vector<ModeShape>& modes) const;
   double a_, d_, rho_, g_;
