@@ -247,6 +247,38 @@ TEST_CASE("matrix_pencil: modes in 40 dB noise", "[spectral][pencil]") {
   }
 }
 
+// Reference: the exact modes of kWithPair: a separated mode and the close pair 2 % apart in one record
+// (the situation of a monotower's tip: T_c1, T_c2 close, the next mode well apart), 600 s (the pair 6
+// bins apart). Tolerances of the brief: FFT half a bin raw, a tenth of a bin refined (with and without
+// 40 dB noise); the pencil (decimated by 3 with max_frequency = 1 Hz) 1e-6 relative and damping 2 %
+// noise-free, 1e-4 with noise.
+TEST_CASE("spectral: a sum of decaying modes with a close pair among them", "[spectral][fft][pencil]") {
+  const std::vector<Mode> kWithPair = {{0.35, 0.002, 0.6, 0.3}, kClosePair[0], kClosePair[1]};
+  SECTION("FFT, noise-free") { check_spectrum_peaks(kWithPair, record(kWithPair, 600.0)); }
+  SECTION("FFT, 40 dB SNR") { check_spectrum_peaks(kWithPair, record(kWithPair, 600.0, 40.0)); }
+  PencilOptions options;
+  options.max_frequency = 1.0;
+  SECTION("pencil, noise-free") {
+    const std::vector<ModalEstimate> modes = matrix_pencil(record(kWithPair, 600.0), kDt, options);
+    REQUIRE(modes.size() == kWithPair.size());
+    for (const Mode& m : kWithPair) {
+      const ModalEstimate& e = nearest(modes, m.frequency);
+      CAPTURE(m.frequency, e.frequency, e.damping_ratio);
+      CHECK(rel(e.frequency, m.frequency) <= kPencilFreqRelTol);
+      CHECK(rel(e.damping_ratio, m.damping) <= kDampingRelTol);
+    }
+  }
+  SECTION("pencil, 40 dB SNR") {
+    const std::vector<ModalEstimate> modes = matrix_pencil(record(kWithPair, 600.0, 40.0), kDt, options);
+    REQUIRE(modes.size() >= kWithPair.size());
+    for (const Mode& m : kWithPair) {
+      const ModalEstimate& e = nearest(modes, m.frequency);
+      CAPTURE(m.frequency, e.frequency, e.damping_ratio);
+      CHECK(rel(e.frequency, m.frequency) <= kPencilFreqRelTolNoisy);
+    }
+  }
+}
+
 // Reference: the exact modes of kDamped. A 1200-s record at 20 Hz (24000 samples): with
 // max_frequency = 2 Hz the pencil decimates by 2 (decimated Nyquist 5 Hz >= 2 x 2 Hz) and keeps the
 // first 4000 decimated samples (400 s); with 0.8 Hz by 6 (the 1.7-Hz mode, attenuated and aliased,

@@ -1,4 +1,4 @@
-// `monotower simulate SCENARIO [--set key=value]... [-o FILE] [--csv]`: one time-domain run.
+// `monotower simulate SCENARIO [--set key=value]... [-o FILE] [--csv] [--verify]`: one time-domain run.
 #include <fmt/core.h>
 
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "model/InputError.hpp"
 #include "output/SimulationOutput.hpp"
 #include "scenario/Scenario.hpp"
+#include "spectral/VerificationFile.hpp"
 #include "statespace/TimeDomainModel.hpp"
 
 namespace monotower {
@@ -19,6 +20,7 @@ struct SimulateArgs {
   std::vector<std::string> sets;
   std::string output;
   bool csv = false;
+  bool verify = false;
   std::string external = "trefftz", internal = "trefftz";
 };
 
@@ -68,6 +70,7 @@ int run_simulate(const SimulateArgs& a) {
   if (!res.ok)
     throw NumericalError(res.message + " (last good time " + std::to_string(res.last_good_time) +
                          " s; the samples up to then are in " + sc.output_file + ")");
+  if (a.verify) return run_verify(sc.output_file, spectral::VerifyRequest{}, false);
   return 0;
 }
 
@@ -84,6 +87,7 @@ void register_simulate(CLI::App& app, std::vector<CommandRunner>& runners) {
       "override a scenario key (simulation.duration=600) or a model key (model.soil.shear_modulus=...)");
   cmd->add_option("-o,--output", args->output, "HDF5 output file (default output/<name>.h5)");
   cmd->add_flag("--csv", args->csv, "also write the time histories as CSV");
+  cmd->add_flag("--verify", args->verify, "run the spectral check (verify) on the output file at the end");
   cmd->add_option("--external", args->external, "external sea-water level: strip | trefftz");
   cmd->add_option("--internal", args->internal, "contained-liquid level: strip | trefftz");
   runners.push_back({cmd, [args] { return run_simulate(*args); }});

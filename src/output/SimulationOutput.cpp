@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -96,6 +97,25 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
   const HeavePeriod hp = heave_eigen(an);
   f.write("/eigen/heave_period", std::vector<double>{hp.period}, "s", "heave period T_c0 of (40)");
   f.attribute("/eigen/frozen_periods", "frozen_omega", td.frozen_omega);
+  // Labels of the frozen periods: Tc1, Tc2, ... in order, Tc0 for the (decoupled) heave DOF, whose
+  // eigenvalue is K_hh / M_hh exactly; `verify` pairs them with /eigen/coupled_kinds.
+  std::vector<std::string> frozen_labels;
+  std::size_t heave_index = td.frozen_periods.size();
+  if (td.heave) {
+    const double th = 2 * 3.14159265358979323846 *
+                      std::sqrt(td.system.M(td.modes, td.modes) / td.system.K(td.modes, td.modes));
+    for (std::size_t i = 0; i < td.frozen_periods.size(); ++i)
+      if (heave_index == td.frozen_periods.size() ||
+          std::abs(td.frozen_periods[i] - th) < std::abs(td.frozen_periods[heave_index] - th))
+        heave_index = i;
+  }
+  for (std::size_t i = 0, n = 1; i < td.frozen_periods.size(); ++i)
+    frozen_labels.push_back(i == heave_index ? "Tc0" : "Tc" + std::to_string(n++));
+  f.write_strings("/eigen/frozen_labels", frozen_labels, "mode of each frozen period: Tc0 heave, Tc1, ...");
+  // What `verify` checks (the scenario's [verify] table).
+  f.write_strings("/verification/expected_modes", sc.expect, "modes the run must show ([verify] expect)");
+  f.attribute("/verification/expected_modes", "channel", sc.verify_channel);
+  f.attribute("/verification/expected_modes", "tolerance", sc.verify_tolerance);
   // The pure-ODE state space x' = A x + B u, tip = C x (convolution radiation is not a pure ODE).
   if (td.system.radiation.model != RadiationModel::Convolution) {
     FirstOrderForm ff = first_order_form(td.system, td.q0, td.v0);

@@ -52,6 +52,7 @@ const std::set<std::string>& scenario_schema() {
       "verify",
       "verify.expect",
       "verify.tolerance",
+      "verify.channel",
   };
   return keys;
 }
@@ -191,6 +192,7 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
     }
   }
   s.verify_tolerance = r.number_or("verify.tolerance", 0.005, Rule::Positive);
+  s.verify_channel = r.string_or("verify.channel", "tip/displacement");
   std::ostringstream text;
   text << root;
   s.source_text = text.str();

@@ -56,6 +56,7 @@ struct Scenario {
   bool csv = false;
   std::vector<std::string> expect;  // [verify] expect = ["Tc1", ...]
   double verify_tolerance = 0.005;
+  std::string verify_channel = "tip/displacement";  // [verify] channel: the time history `verify` reads
 };
 
 /// `--set` keys: scenario keys ("simulation.duration=600") and model keys under "model."

@@ -1,0 +1,97 @@
+// Text and JSON forms of the spectral-check report; see VerificationText.hpp.
+#include "spectral/VerificationText.hpp"
+
+#include <fmt/format.h>
+
+#include <vector>
+
+#include "output/Json.hpp"
+
+namespace monotower::spectral {
+namespace {
+
+std::string period_or_dash(double t) { return t > 0 ? fmt::format("{:.6f}", t) : std::string("-"); }
+std::string diff_or_dash(double d, bool have) { return have ? fmt::format("{:+.2e}", d) : std::string("-"); }
+
+}  // namespace
+
+void print_verification(std::ostream& os, const std::string& file, const VerificationReport& r) {
+  os << fmt::format("monotower verify {}: /{} ({}), {:.2f} s at {:g} s, FFT bin {:.4e} Hz\n", file, r.channel,
+                    r.units, r.record_length, r.dt, r.bin_width);
+  os << fmt::format(
+      "reference /eigen/{}; high-resolution (matrix pencil) period within {:g} relative, FFT period within "
+      "a quarter bin\n\n",
+      r.reference, r.tolerance);
+  os << fmt::format("  {:<5} {:<12} {:>12} {:>12} {:>10} {:>6} {:>12} {:>10} {:>10} {:>10}  {}\n", "mode",
+                    "kind", "T_direct[s]", "T_fft[s]", "fft diff", "bins", "T_pencil[s]", "pencil dif",
+                    "zeta", "amplitude", "result");
+  for (const ModeCheck& m : r.modes) {
+    std::string result = m.passed ? "pass" : "FAIL";
+    if (m.expected) result += " (expected)";
+    if (!m.note.empty()) result += ": " + m.note;
+    os << fmt::format("  {:<5} {:<12} {:>12.6f} {:>12} {:>10} {:>6} {:>12} {:>10} {:>10} {:>10}  {}\n",
+                      m.label, m.kind, m.direct_period, period_or_dash(m.fft_period),
+                      diff_or_dash(m.fft_relative, m.found),
+                      m.found ? fmt::format("{:.3f}", m.fft_bins) : std::string("-"),
+                      period_or_dash(m.pencil_period), diff_or_dash(m.pencil_relative, m.pencil_period > 0),
+                      m.pencil_period > 0 ? fmt::format("{:.2e}", m.damping_ratio) : std::string("-"),
+                      m.found ? fmt::format("{:.3e}", m.amplitude) : std::string("-"), result);
+  }
+  if (r.modes.empty()) os << "  (no spectral peak, no expected mode)\n";
+  bool coupled = false;
+  for (const ModeCheck& m : r.modes) coupled = coupled || (m.coupled_period > 0 && m.pencil_period > 0);
+  if (coupled) {
+    os << "\n  against the coupled periods (58):";
+    for (const ModeCheck& m : r.modes)
+      if (m.coupled_period > 0 && m.pencil_period > 0)
+        os << fmt::format("  {} {:.6f} s ({:+.2e})", m.label, m.coupled_period, m.pencil_coupled_relative);
+    os << "\n";
+  }
+  if (r.log_decrement_damping >= 0)
+    os << fmt::format("\n  dominant mode, logarithmic decrement: zeta = {:.3e} (damped period {:.6f} s)\n",
+                      r.log_decrement_damping, r.log_decrement_period);
+  int expected = 0;
+  for (const ModeCheck& m : r.modes) expected += m.expected ? 1 : 0;
+  os << fmt::format("\nverify: {} ({} modes, {} expected, {} failed)\n", r.passed ? "PASS" : "FAIL",
+                    r.modes.size(), expected, r.failures());
+}
+
+std::string verification_json(const std::string& file, const VerificationReport& r) {
+  std::vector<JsonObject> modes;
+  for (const ModeCheck& m : r.modes) {
+    JsonObject o;
+    o.add("label", m.label)
+        .add("kind", m.kind)
+        .add("direct_period", m.direct_period)
+        .add("coupled_period", m.coupled_period)
+        .add("fft_period", m.fft_period)
+        .add("fft_relative_difference", m.fft_relative)
+        .add("fft_bin_offset", m.fft_bins)
+        .add("pencil_period", m.pencil_period)
+        .add("pencil_relative_difference", m.pencil_relative)
+        .add("pencil_coupled_relative_difference", m.pencil_coupled_relative)
+        .add("damping_ratio", m.damping_ratio)
+        .add("amplitude", m.amplitude)
+        .add("expected", m.expected)
+        .add("found", m.found)
+        .add("passed", m.passed)
+        .add("note", m.note);
+    modes.push_back(o);
+  }
+  JsonObject o;
+  o.add("file", file)
+      .add("channel", r.channel)
+      .add("units", r.units)
+      .add("reference", "/eigen/" + r.reference)
+      .add("tolerance", r.tolerance)
+      .add("record_length", r.record_length)
+      .add("dt", r.dt)
+      .add("bin_width", r.bin_width)
+      .add("log_decrement_damping", r.log_decrement_damping)
+      .add("log_decrement_period", r.log_decrement_period)
+      .add("modes", modes)
+      .add("passed", r.passed);
+  return o.str();
+}
+
+}  // namespace monotower::spectral
