@@ -346,7 +346,9 @@ TEST_CASE("Trefftz external, matched variant: Draugen convergence and smoothness
   CHECK(min_eigenvalue_ratio(r40.added_mass) > -1e-12);
   CHECK(min_eigenvalue_ratio(r40.damping) > -1e-9);
   for (int i = 0; i < 25; ++i) CHECK(std::abs(r40.damping_far_field(i, i) / r40.damping(i, i) - 1.0) < 1e-4);
-  const TrefftzExternal single(*s.geometry, *s.basis, TrefftzOptions::from_model(s.model));
+  TrefftzOptions so = TrefftzOptions::from_model(s.model);
+  so.variant = "outgoing";  // the single-domain sum
+  const TrefftzExternal single(*s.geometry, *s.basis, so);
   const RadiationResult rs = single.radiation(w);
   CHECK(std::abs(rs.added_mass(0, 0) / r40.added_mass(0, 0) - 1.0) < 0.03);
   CHECK(std::abs(rs.added_mass(17, 17) / r40.added_mass(17, 17) - 1.0) < 1e-4);
@@ -362,7 +364,9 @@ TEST_CASE("Trefftz external: Draugen model, conditioning and definiteness", "[tr
   // 1 % (measured < 1e-3 at T = 1.55 .. 6 s).
   const Setup s = draugen();
   REQUIRE(s.basis->size() == 25);
-  const TrefftzExternal ext(*s.geometry, *s.basis, TrefftzOptions::from_model(s.model));
+  TrefftzOptions so = TrefftzOptions::from_model(s.model);
+  so.variant = "outgoing";  // the single-domain sum (the matched default is tested above)
+  const TrefftzExternal ext(*s.geometry, *s.basis, so);
   CHECK(min_eigenvalue_ratio(ext.added_mass_zero()) > -1e-12);
   CHECK(min_eigenvalue_ratio(ext.added_mass_infinity()) > -1e-12);
   for (double T : {1.55, 4.12, 6.0}) {
@@ -458,9 +462,11 @@ TEST_CASE("Heave: Draugen added mass ratio and periods against the paper", "[tre
   // q3 = 30 Trefftz value is itself ~15 % low for the roof part: the agreement with the paper is that of
   // the same truncated method, not of converged physics (reported, not hidden).
   const Setup s = draugen();
-  const HeavePeriod hp = heave_period(*s.geometry, HeaveOptions::from_model(s.model));
+  HeaveOptions single = HeaveOptions::from_model(s.model);
+  single.method = "single";  // the paper's method (35a)/(38); the default (matched) is tested below
+  const HeavePeriod hp = heave_period(*s.geometry, single);
   REQUIRE(hp.available);
-  const HeaveRadiation h(*s.geometry, HeaveOptions::from_model(s.model));
+  const HeaveRadiation h(*s.geometry, single);
   const double M = hp.mass;
   double lo = kInf, hi = 0.0;
   for (double T : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) {
@@ -483,7 +489,7 @@ TEST_CASE("Heave: Draugen added mass ratio and periods against the paper", "[tre
   Model paper = s.model;
   paper.physics.heave_hydrostatic = "paper";
   const TowerGeometry gp(paper);
-  const HeavePeriod pp = heave_period(gp, HeaveOptions::from_model(paper));
+  const HeavePeriod pp = heave_period(gp, single);
   CHECK(pp.hydrostatic_stiffness == Approx(f).epsilon(1e-12));
   CHECK(pp.dry_period < hp.dry_period);
   CHECK(pp.dry_period / hp.dry_period ==

@@ -12,20 +12,33 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Mode k of a generalised eigenproblem whose matrices depend on omega, iterated on its own sigma^2 until
-// the period changes by less than `tolerance` relative (eqs. 57, 58 are nonlinear in sigma^2 through the
-// external added mass). `solve(omega)` gives the eigenpairs at the matrices of that omega.
+// the period at the matrices of omega equals 2 pi / omega to `tolerance` relative (eqs. 57, 58 are
+// nonlinear in sigma^2 through the external added mass). `solve(omega)` gives the eigenpairs at the
+// matrices of that omega. The fixed point omega = g(omega) = sqrt(lambda_k(omega)) is found by the secant
+// method on f = g - omega (superlinear; the plain iteration omega <- g(omega) converges linearly with the
+// small factor |g'|), falling back to the plain step when the secant step is not finite or moves further
+// than ten plain steps. Each step costs one A(omega): 3-4 per mode instead of 5-6 (tools/bench_eigen.sh).
 template <class Solve>
 int iterate_mode(int k, bool dependent, const AnalysisOptions& o, const char* what, const Solve& solve,
                  double& lam, Eigen::VectorXd& x) {
   if (!dependent) return 0;
-  double period = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
+  double w_prev = 0, f_prev = 0;
+  double w = std::sqrt(std::max(lam, 1e-12));
   for (int it = 1; it <= o.max_iterations; ++it) {
-    EigenPairs p = solve(std::sqrt(std::max(lam, 1e-12)));
+    EigenPairs p = solve(w);
     lam = p.values[k];
     x = p.vectors.col(k);
-    const double next = 2 * kPi / std::sqrt(std::max(lam, 1e-300));
-    if (std::abs(next - period) <= o.tolerance * next) return it;
-    period = next;
+    const double g = std::sqrt(std::max(lam, 1e-12));
+    // periods 2 pi / w (input) and 2 pi / g (output) agree to the tolerance
+    if (std::abs(g - w) <= o.tolerance * w) return it;
+    const double f = g - w;
+    double next = g;  // the plain step
+    if (it > 1 && f != f_prev) {
+      const double secant = w - f * (w - w_prev) / (f - f_prev);
+      if (std::isfinite(secant) && secant > 0 && std::abs(secant - w) <= 10 * std::abs(f)) next = secant;
+    }
+    w_prev = w, f_prev = f;
+    w = next;
   }
   throw NumericalError(std::string(what) + " mode " + std::to_string(k + 1) +
                        ": the sigma^2 iteration did not converge in " + std::to_string(o.max_iterations) +

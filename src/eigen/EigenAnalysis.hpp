@@ -22,7 +22,7 @@ struct AnalysisOptions {
   std::string external = "strip";  // "strip" | "trefftz"
   std::string internal = "strip";  // "strip" | "trefftz"
   int modes = 8;                   // structural modes reported
-  double tolerance = 1e-10;        // relative change of each period in the sigma^2 iteration
+  double tolerance = 1e-10;        // sigma^2 iteration: the period at the matrices of omega equals 2 pi / omega
   int max_iterations = 100;
 };
 

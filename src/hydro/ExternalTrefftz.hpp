@@ -36,10 +36,12 @@ struct TrefftzOptions {
   int q2 = 40;                 // evanescent terms (q2 + 1 Trefftz functions with the propagating one)
   int quadrature_points = 16;  // Gauss points per piece of the wetted surface
   double max_piece = 10.0;     // m; pieces are also kept below ~n/(2 K_q2) for the oscillating terms
-  /// "outgoing" (complex single-domain (66a)/(67), default) | "paper" ((66a)/(66b), shared c0) |
-  /// "matched" (two subdomains matched at r = r2 above the caisson roof, trefftz::MatchedSolver; falls back
-  /// to "outgoing" on a geometry without a roof).
-  std::string variant = "outgoing";
+  /// "matched" (default: two subdomains matched at r = r2 above the caisson roof, trefftz::MatchedSolver;
+  /// falls back to "outgoing" on a geometry without a roof) | "outgoing" (complex single-domain (66a)/(67))
+  /// | "paper" ((66a)/(66b), shared c0). README, "Decisions": the matched solution is the default because
+  /// it converges at the caisson roof, where the single-domain sum does not; both are one complex
+  /// outgoing-wave solution, so A and B stay a causal pair.
+  std::string variant = "matched";
   /// Tikhonov filter lambda = regularisation * s_max in the SVD solve of the scaled Galerkin system
   /// (ExternalTrefftz.cpp, scaled_solve): no effect on directions with s >> lambda, keeps A(omega) smooth.
   double regularisation = 1e-11;

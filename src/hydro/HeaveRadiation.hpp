@@ -31,10 +31,10 @@ struct HeaveOptions {
   int quadrature_points = 16;     // Gauss points per piece of the wetted surface
   double max_piece = 10.0;        // m
   double regularisation = 1e-11;  // Tikhonov filter lambda / s_max of the scaled Galerkin system
-  /// "single": the single-domain sum (35a) with the Galerkin system (38), as the paper (default);
-  /// "matched": two subdomains matched at r = r2 above the caisson roof (trefftz::MatchedSolver), which
-  /// converges where (35a) does not (falls back to "single" on a geometry without a roof).
-  std::string method = "single";
+  /// "matched" (default): two subdomains matched at r = r2 above the caisson roof (trefftz::MatchedSolver),
+  /// which converges where (35a) does not (falls back to "single" on a geometry without a roof);
+  /// "single": the single-domain sum (35a) with the Galerkin system (38), as the paper (README, "Decisions").
+  std::string method = "matched";
   /// q3 = discretisation.heave_trefftz, quadrature_points, quadrature_max_piece of the model.
   static HeaveOptions from_model(const Model& model);
 };

@@ -97,6 +97,10 @@ HermiteBeamModes hermite_beam_modes(const HermiteBeamProblem& p, int count) {
   using Real = long double;
   using Matrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
   Matrix K = Matrix::Zero(ndof, ndof), M = Matrix::Zero(ndof, ndof);
+  // The projection onto the mass-form functions: P_ia = \int g_i N_a dz, S_ij = \int g_i g_j dz.
+  const int nf = p.mass_form ? static_cast<int>(p.mass_form_functions.size()) : 0;
+  Matrix P = Matrix::Zero(nf, ndof), S = Matrix::Zero(nf, nf);
+  std::vector<Real> gv(static_cast<std::size_t>(nf));
   long double v[4], d1[4], d2[4];
   for (int e = 0; e < ne; ++e) {
     const double za = nodes[static_cast<std::size_t>(e)], zb = nodes[static_cast<std::size_t>(e) + 1];
@@ -110,6 +114,13 @@ HermiteBeamModes hermite_beam_modes(const HermiteBeamProblem& p, int count) {
       for (std::size_t k = 0; k < gx.size(); ++k) s += gw[k] * q(z + (zb - z) * gx[k]);
       nz += s * (zb - z);
       const double ei = p.bending_stiffness(z), m = p.mass_per_length(z);
+      for (int i = 0; i < nf; ++i) {
+        gv[static_cast<std::size_t>(i)] = p.mass_form_functions[static_cast<std::size_t>(i)](z);
+        for (int a = 0; a < 4; ++a) P(i, 2 * e + a) += Real(w) * gv[static_cast<std::size_t>(i)] * v[a];
+      }
+      for (int i = 0; i < nf; ++i)
+        for (int j = 0; j < nf; ++j)
+          S(i, j) += Real(w) * gv[static_cast<std::size_t>(i)] * gv[static_cast<std::size_t>(j)];
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) {
           ke(i, j) += Real(w) * (Real(ei) * d2[i] * d2[j] + Real(p.axial_sign * nz) * d1[i] * d1[j]);
@@ -131,7 +142,7 @@ HermiteBeamModes hermite_beam_modes(const HermiteBeamProblem& p, int count) {
 
   const int first = p.clamped ? 2 : 0;
   const int n = ndof - first;
-  Matrix Kr = K.bottomRightCorner(n, n), Mr = M.bottomRightCorner(n, n);
+  Matrix Kr = K.bottomRightCorner(n, n), M0 = M.bottomRightCorner(n, n);
   // Unit-diagonal scaling of K, Cholesky, and the inverse problem C y = mu y with C = L^-1 M L^-T.
   Eigen::Matrix<Real, Eigen::Dynamic, 1> sc(n);
   for (int i = 0; i < n; ++i) {
@@ -139,22 +150,49 @@ HermiteBeamModes hermite_beam_modes(const HermiteBeamProblem& p, int count) {
     sc[i] = 1 / std::sqrt(Kr(i, i));
   }
   Kr = sc.asDiagonal() * Kr * sc.asDiagonal();
-  Mr = sc.asDiagonal() * Mr * sc.asDiagonal();
+  M0 = sc.asDiagonal() * M0 * sc.asDiagonal();
   Eigen::LLT<Matrix> llt(Kr);
   if (llt.info() != Eigen::Success)
     throw std::runtime_error("HermiteBeam: stiffness not positive definite (beyond buckling?)");
-  Matrix C = llt.matrixL().solve(Mr);
-  C = llt.matrixL().solve(C.transpose()).transpose();
-  C = 0.5 * (C + C.transpose());
-  Eigen::SelfAdjointEigenSolver<Matrix> es(C, Eigen::EigenvaluesOnly);
-  if (es.info() != Eigen::Success) throw std::runtime_error("HermiteBeam: eigen-solver failed");
+  // G = S^-1 P on the free dofs (scaled like M), so that c(W) = G u and m_extra = G^T A G.
+  Matrix G;
+  if (nf > 0) {
+    G = S.ldlt().solve(P.rightCols(n)) * sc.asDiagonal();
+  }
+  // The eigenvalues mu = 1 / sigma^2, largest first, with the mass form at omega (if any).
+  auto mu_values = [&](double omega) {
+    Matrix Mr = M0;
+    if (nf > 0) {
+      const Eigen::MatrixXd A = p.mass_form(omega);
+      if (A.rows() != nf || A.cols() != nf) throw std::runtime_error("HermiteBeam: mass_form has wrong size");
+      Mr += G.transpose() * A.cast<Real>() * G;
+    }
+    Matrix C = llt.matrixL().solve(Mr);
+    C = llt.matrixL().solve(C.transpose()).transpose();
+    C = 0.5 * (C + C.transpose());
+    Eigen::SelfAdjointEigenSolver<Matrix> es(C, Eigen::EigenvaluesOnly);
+    if (es.info() != Eigen::Success) throw std::runtime_error("HermiteBeam: eigen-solver failed");
+    return Eigen::Matrix<Real, Eigen::Dynamic, 1>(es.eigenvalues().reverse());
+  };
 
   HermiteBeamModes out;
   out.elements = ne;
   out.dofs = n;
+  const auto first_mu = mu_values(1.0);
   for (int k = 0; k < std::min(count, n); ++k) {
-    const Real mu = es.eigenvalues()[n - 1 - k];  // largest first
+    Real mu = first_mu[k];
     if (!(mu > 0)) break;
+    if (nf > 0) {  // mode k on its own sigma^2
+      int it = 0;
+      for (;; ++it) {
+        if (it == 100) throw std::runtime_error("HermiteBeam: sigma^2 iteration did not converge");
+        const Real next = mu_values(static_cast<double>(1 / std::sqrt(mu)))[k];
+        const bool done = std::abs(std::sqrt(next) - std::sqrt(mu)) <= Real(1e-11) * std::sqrt(next);
+        mu = next;
+        if (done) break;
+      }
+      out.iterations.push_back(it + 1);
+    }
     out.omega2.push_back(static_cast<double>(1 / mu));
     out.periods.push_back(static_cast<double>(2 * Real(kPi) * std::sqrt(mu)));
   }

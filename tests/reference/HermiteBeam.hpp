@@ -29,6 +29,7 @@
 //   (not to the stiff element modes, whose sigma^2 are 1e10 times the first).
 //   Convergence: the eigenvalue error of conforming Hermite cubics is O(h^4) (Strang & Fix); a test
 //   measures it by doubling `elements`.
+#include <Eigen/Dense>
 #include <functional>
 #include <vector>
 
@@ -51,6 +52,14 @@ struct HermiteBeamProblem {
   double gravity = 0.0;            // g for the top-body weight term, m/s^2
   int elements = 200;              // elements of length <= L / elements (more where breakpoints cut)
   int gauss_points = 6;            // per element
+  // Optional frequency-dependent added mass given as a quadratic form over n global functions g_i(z):
+  //   m_extra(W, dW; sigma) = c(dW)^T A(sigma) c(W),  c(W) = S^-1 \int_0^L g W dz,  S_ij = \int_0^L g_i g_j
+  //   dz,
+  // i.e. A acts on the L2 projection of the FE deflection onto span{g} (exact for W in that span). With it,
+  // mode k is iterated on its own sigma^2 (A evaluated at the last sigma) until its period changes by less
+  // than 1e-11 relative, starting from A(1 rad/s).
+  std::vector<std::function<double(double)>> mass_form_functions;  // g_i(z)
+  std::function<Eigen::MatrixXd(double omega)> mass_form;          // A(sigma), n x n, kg
 };
 
 struct HermiteBeamModes {
@@ -58,6 +67,7 @@ struct HermiteBeamModes {
   std::vector<double> periods;  // 2 pi / sigma, s
   int elements = 0;
   int dofs = 0;
+  std::vector<int> iterations;  // sigma^2 iterations per mode (empty without mass_form)
 };
 
 /// The first `count` modes. Throws std::runtime_error when K is not positive definite (beyond buckling).
