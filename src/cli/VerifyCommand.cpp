@@ -2,6 +2,7 @@
 // of a simulate output file against the direct eigenperiods it holds (README, "Spectral check").
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "cli/Commands.hpp"
 #include "model/InputError.hpp"
@@ -41,9 +42,19 @@ void register_verify(CLI::App& app, std::vector<CommandRunner>& runners) {
       "--channel", args->request.channel,
       "time history to analyse (default: the scenario's [verify] channel, else tip/displacement)");
   cmd->add_option("--tolerance", args->request.tolerance,
-                  "relative tolerance on the high-resolution period (default: the scenario's, else 0.005)");
+                  "relative tolerance on the high-resolution period (default: the scenario's, else 0.005)")
+      ->check(
+          [](const std::string& v) {
+            try {
+              return std::stod(v) > 0 ? std::string() : "value " + v + ": must be > 0, e.g. 0.005";
+            } catch (const std::exception&) {
+              return "value " + v + ": must be a number > 0, e.g. 0.005";
+            }
+          },
+          "> 0");
   cmd->add_option("--threshold", args->request.peak_threshold,
-                  "spectral peaks above this fraction of the largest are modes (default 0.01)");
+                  "spectral peaks above this fraction of the largest are modes (default 0.01)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--expect", args->request.expect,
                   "modes that must be found, e.g. --expect Tc1 Tc2 (replaces the scenario's list)")
       ->each([args](const std::string&) { args->request.expect_given = true; });
