@@ -15,6 +15,7 @@ import argparse
 
 import h5py
 import matplotlib
+import matplotlib.ticker
 import numpy as np
 
 matplotlib.use("Agg")
@@ -102,9 +103,13 @@ def main():
                 color=colour, fontsize=6.5, rotation=90, ha="right", va="top")
     ax.set_xscale("log")
     ax.set_xlim(lo, hi)
-    ticks = [t for t in (0.2, 0.3, 0.4, 0.5, 0.7, 1, 1.5, 2, 3, 4, 5, 7, 10, 15, 20, 30) if lo <= t <= hi]
+    coarse = (0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.7, 1, 1.5, 2, 3, 4, 5, 7, 10, 15, 20, 30)
+    fine = (0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7, 0.8, 1, 1.2, 1.4, 1.6, 1.8, 2,
+            2.2, 2.5, 3, 3.5, 4, 4.5, 5, 6, 7, 8, 10, 12, 15, 20, 30)
+    ticks = [t for t in (fine if hi / lo < 4 else coarse) if lo <= t <= hi]
     ax.set_xticks(ticks)
     ax.set_xticklabels([f"{t:g}" for t in ticks])
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("period 1/f [s]")
     ax.set_ylabel(f"amplitude [{units}]")
     ax.set_title(f"{a.file}: amplitude spectrum of /{channel}\ndashed: direct periods ({ref}); *: a peak verify "
