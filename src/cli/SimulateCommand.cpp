@@ -43,7 +43,8 @@ int run_simulate(const SimulateArgs& a) {
                    : (sim.integrator == "cvode-adams" ? Method::CvodeAdams : Method::CvodeBdf);
   set.rtol = sim.rtol;
   set.atol = sim.atol;
-  set.max_step = sim.max_step;
+  set.atol_scale = td.atol_scale;
+  set.max_step = td.max_step;
   set.sample_interval = sim.sample_interval;
   set.duration = sim.duration;
   double last_print = -1;

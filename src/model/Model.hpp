@@ -42,6 +42,7 @@ struct Soil {
   double shear_modulus = 0.0;      // G_s, N/m^2
   double poisson_ratio = 0.0;      // nu_s
   double foundation_radius = 0.0;  // r4, m
+  double density = 2000.0;         // rho_s, kg/m^3 (soil dashpots only; default: a dense sand or clay)
 };
 
 struct TopBody {

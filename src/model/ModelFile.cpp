@@ -42,6 +42,7 @@ const std::set<std::string>& model_schema() {
       "soil.shear_modulus",
       "soil.poisson_ratio",
       "soil.foundation_radius",
+      "soil.density",
       "top_body",
       "top_body.mass",
       "top_body.centre_of_gravity",
@@ -233,6 +234,7 @@ Model load_model_text(const std::string& text, const std::string& label,
     if (soil.poisson_ratio >= 0.5)
       throw InputError(label, "soil.poisson_ratio", fmt_num(soil.poisson_ratio), "must lie in [0, 0.5)");
     soil.foundation_radius = r.number("soil.foundation_radius", Rule::Positive);
+    soil.density = r.number_or("soil.density", soil.density, Rule::Positive);
   }
 
   // [top_body]

@@ -79,13 +79,50 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
     f.write("/radiation/kernel_time", td.kernel->times(), "s", "time grid of the retardation kernel");
     f.write("/radiation/kernel", td.kernel->samples(), "kg/s^2", "K_r(t) on the retained modes (+ heave)");
     f.write("/radiation/omega", td.kernel_omega, "rad/s", "frequency grid of B(omega)");
-    f.attribute("/radiation/kernel", "r_omega", td.kernel->truncation().r_omega);
-    f.attribute("/radiation/kernel", "r_t", td.kernel->truncation().r_t);
+    // The two truncation checks of each block (issue 4: both below 1e-3, or an error).
+    for (const auto& c : td.kernel_checks) {
+      const std::string p = "/radiation/checks/" + c.block;
+      f.write(p + "/r_omega", std::vector<double>{c.r_omega}, "1", "|B(omega_max)|_F / max |B(omega)|_F");
+      f.write(p + "/r_t", std::vector<double>{c.r_t}, "1", "|K_r(t_trunc)|_F / max |K_r(t)|_F");
+      f.write(p + "/r_nyquist", std::vector<double>{c.r_nyquist}, "1",
+              "share of int |B| d omega above pi / dt (aliased by the samples)");
+      f.write(p + "/omega_max", std::vector<double>{c.omega_max}, "rad/s", "highest frequency of B(omega)");
+      f.write(p + "/domega", std::vector<double>{c.domega}, "rad/s", "spacing of the B(omega) grid");
+      f.write(p + "/t_trunc", std::vector<double>{c.t_trunc}, "s", "truncation time of the kernel");
+      f.write(p + "/dt", std::vector<double>{c.dt}, "s", "kernel sample step");
+      f.attribute(p + "/r_t", "limit", c.limit);
+      f.attribute(p + "/r_t", "passed", c.passed ? "true" : "false");
+      std::string w;
+      for (const auto& x : c.warnings) w += x + "\n";
+      f.attribute(p + "/r_t", "warnings", w);
+    }
     if (td.fit) {
-      f.attribute("/radiation/kernel", "state_space_order", double(td.fit->order));
-      f.attribute("/radiation/kernel", "state_space_fit_error", td.fit->fit_error);
+      const auto& ft = *td.fit;
+      f.write("/radiation/state_space/order", std::vector<double>{double(ft.order)}, "1",
+              "order of the ERA fit");
+      f.write("/radiation/state_space/fit_error", std::vector<double>{ft.fit_error}, "1",
+              "relative L2 error of C exp(At) B against the kernel samples");
+      f.write("/radiation/state_space/max_pole_real", std::vector<double>{ft.max_pole_real}, "1/s",
+              "largest real part of a pole (< 0: stable)");
+      f.write("/radiation/state_space/min_damping_eigenvalue", std::vector<double>{ft.min_damping_eig},
+              "kg/s", "smallest eigenvalue of Re H(i omega) over the check grid (>= 0: passive)");
+      f.write("/radiation/state_space/max_damping_norm", std::vector<double>{ft.max_damping_norm}, "kg/s",
+              "largest |Re H(i omega)|_2 over the check grid");
+      f.write("/radiation/state_space/passivity_shift", td.passivity_shift, "kg/s",
+              "per kernel block: constant damping d added so that min eig Re H(i omega) + d >= 0 (in C)");
+      std::string rep;
+      for (const auto& x : ft.report) rep += x + "\n";
+      f.attribute("/radiation/state_space/order", "report", rep);
+      f.attribute("/radiation/state_space/order", "stable", ft.stable ? "true" : "false");
+      f.attribute("/radiation/state_space/order", "passive", ft.passive ? "true" : "false");
     }
   }
+  f.write("/modal/scale",
+          std::vector<double>(td.mode_scale.data(), td.mode_scale.data() + td.mode_scale.size()), "m",
+          "eta_i = scale_i x mass-normalised coordinate (largest tip/base/wall displacement of mode i)");
+  if (sc.damping.soil_dashpots)
+    f.write("/damping/soil_dashpots", std::vector<double>{td.dashpots[0], td.dashpots[1], td.dashpots[2]},
+            "N s/m, N m s/rad, N s/m", "c_x, c_r, c_z (Richart, Hall & Woods 1970; README)");
   std::vector<double> tc;
   std::vector<std::string> kinds;
   for (const auto& m : coupled) tc.push_back(m.period), kinds.push_back(m.kind);

@@ -171,7 +171,10 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   sim.mode_count = r.integer_or("simulation.mode_count", 0, 0, 1000);
   sim.kernel_omega_max = r.number_or("simulation.kernel_omega_max", 0.0, Rule::NonNegative);
   sim.kernel_duration = r.number_or("simulation.kernel_duration", 0.0, Rule::NonNegative);
-  sim.kernel_frequencies = r.integer_or("simulation.kernel_frequencies", sim.kernel_frequencies, 8, 100000);
+  sim.kernel_frequencies = r.integer_or("simulation.kernel_frequencies", sim.kernel_frequencies, 0, 100000);
+  if (sim.kernel_frequencies > 0 && sim.kernel_frequencies < 8)
+    throw InputError(path, "simulation.kernel_frequencies", std::to_string(sim.kernel_frequencies),
+                     "must be 0 (automatic: d omega = pi / kernel_duration) or at least 8");
   sim.allow_kernel_truncation = r.boolean_or("simulation.allow_kernel_truncation", false);
 
   s.damping.structural_ratio = r.number_or("damping.structural_ratio", 0.0, Rule::NonNegative);

@@ -31,11 +31,11 @@ struct SimulationSettings {
   double max_step = 0.0;                  // s, 0: none
   std::string radiation = "convolution";  // convolution | state-space | frozen | none
   double frozen_omega = 0.0;              // rad/s, 0: the first coupled eigenfrequency
-  double mode_cutoff_period = 0.05;       // s: keep coupled modes with longer periods
+  double mode_cutoff_period = 0.2;        // s: keep coupled modes with longer periods
   int mode_count = 0;                     // > 0: keep exactly this many lowest modes instead
   double kernel_omega_max = 0.0;          // rad/s, 0: automatic
   double kernel_duration = 0.0;           // s, 0: automatic
-  int kernel_frequencies = 160;           // B(omega) samples on (0, kernel_omega_max]
+  int kernel_frequencies = 0;             // B(omega) samples on (0, omega_max]; 0: d omega = pi / t_trunc
   bool allow_kernel_truncation = false;
 };
 

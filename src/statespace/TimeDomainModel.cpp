@@ -1,11 +1,16 @@
 #include "statespace/TimeDomainModel.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
 
 #include "eigen/SymmetricDefinite.hpp"
 #include "hydro/HeaveHydro.hpp"
 #include "model/InputError.hpp"
+#include "structure/SoilSprings.hpp"
 
 namespace monotower {
 namespace {
@@ -39,6 +44,152 @@ FullMatrices full_matrices(const EigenAnalysis& an, const Eigen::MatrixXd& exter
   return f;
 }
 
+/// One block of the kernel with its frequency grid and checks.
+struct BlockKernel {
+  std::vector<double> omega;
+  std::shared_ptr<RetardationKernel> kernel;
+  KernelCheck check;
+};
+
+/// K_r of one block from B(omega) on a uniform grid omega_max * i / N. Automatic settings (scenario
+/// value 0): omega_max starts at 12 rad/s and doubles while r_omega >= 1e-3; t_trunc starts at 30 s
+/// and doubles while r_t >= 1e-3; the spacing is tied to the duration, d omega = pi / t_trunc (the
+/// cosine transform of a kernel supported on [0, t_trunc] is fixed by its samples at that spacing; the
+/// piecewise-linear transform's first image of K lies at 2 pi / d omega = 2 t_trunc). B is
+/// evaluated once per frequency (the grids are nested). A check that still fails is an InputError
+/// unless simulation.allow_kernel_truncation (then a warning in the output file).
+BlockKernel block_kernel(const std::string& name, const std::function<Eigen::MatrixXd(double)>& damping,
+                         const Scenario& sc) {
+  const auto& sim = sc.simulation;
+  const bool auto_w = !(sim.kernel_omega_max > 0), auto_t = !(sim.kernel_duration > 0);
+  double wmax = auto_w ? 12.0 : sim.kernel_omega_max;
+  double T = auto_t ? 30.0 : sim.kernel_duration;
+  std::map<double, Eigen::MatrixXd> cache;
+  for (;;) {
+    const int N = sim.kernel_frequencies > 0 ? sim.kernel_frequencies
+                                             : static_cast<int>(std::ceil(wmax / (kPi / T) - 1e-9));
+    BlockKernel b;
+    std::vector<Eigen::MatrixXd> B;
+    auto at = [&](double w) -> const Eigen::MatrixXd& {
+      auto it = cache.find(w);
+      if (it == cache.end()) {
+        const Eigen::MatrixXd Bw = damping(w);
+        it = cache.emplace(w, 0.5 * (Bw + Bw.transpose())).first;
+      }
+      return it->second;
+    };
+    const Eigen::Index mb = at(wmax / N).rows();
+    for (int i = 0; i <= N; ++i) {
+      const double w = wmax * i / N;
+      b.omega.push_back(w);
+      B.push_back(i == 0 ? Eigen::MatrixXd::Zero(mb, mb) : at(w));  // B(0) = 0 (no waves at omega = 0)
+    }
+    KernelOptions ko;
+    ko.t_trunc = T;
+    ko.dt = std::min(0.05, kPi / wmax / 4);
+    ko.allow_truncation = true;  // checked here, per block
+    b.kernel = std::make_shared<RetardationKernel>(RetardationKernel::from_damping(b.omega, B, ko));
+    const TruncationReport& r = b.kernel->truncation();
+    KernelCheck& c = b.check;
+    c.block = name;
+    c.omega_max = wmax;
+    c.frequencies = N;
+    c.domega = wmax / N;
+    c.t_trunc = b.kernel->t_trunc();
+    c.dt = b.kernel->dt();
+    c.r_omega = r.r_omega;
+    c.r_t = r.r_t;
+    c.r_nyquist = r.r_nyquist;
+    c.limit = ko.max_ratio;
+    const bool w_ok = r.r_omega < ko.max_ratio, t_ok = r.r_t < ko.max_ratio;
+    if (!w_ok && auto_w && wmax < 96.0) {
+      wmax *= 2;  // nested grid: the spacing stays
+      continue;
+    }
+    if (!t_ok && auto_t && T < 960.0) {
+      T *= 2;
+      continue;
+    }
+    c.passed = w_ok && t_ok;
+    if (!c.passed) {
+      const std::string what = fmt::format(
+          "retardation kernel ({} block) check failed: r_omega = |B(omega_max)|/max|B| = {:.3g} at omega_max "
+          "= "
+          "{} rad/s, r_t = |K(t_trunc)|/max|K| = {:.3g} at t_trunc = {} s (both must stay below {})",
+          name, c.r_omega, c.omega_max, c.r_t, c.t_trunc, c.limit);
+      if (!sim.allow_kernel_truncation)
+        throw InputError(sc.source_file, w_ok ? "simulation.kernel_duration" : "simulation.kernel_omega_max",
+                         fmt::format("{}", w_ok ? sim.kernel_duration : sim.kernel_omega_max),
+                         what +
+                             "; raise it, set it to 0 (automatic), or set simulation.allow_kernel_truncation "
+                             "= true to accept the truncation with a warning");
+      c.warnings.push_back("warning: " + what);
+    }
+    for (const auto& w : r.warnings)
+      if (w.find("Nyquist") != std::string::npos) c.warnings.push_back(w);
+    return b;
+  }
+}
+
+/// The block-diagonal kernel of all blocks (on the finest dt, to the longest t_trunc; a block is
+/// zero beyond its own t_trunc, where it has decayed below the limit).
+RetardationKernel merge_blocks(const std::vector<BlockKernel>& blocks, int n) {
+  if (blocks.size() == 1) return *blocks.front().kernel;
+  double dt = blocks.front().kernel->dt(), T = 0;
+  for (const auto& b : blocks) dt = std::min(dt, b.kernel->dt()), T = std::max(T, b.kernel->t_trunc());
+  const long ns = std::lround(T / dt);
+  std::vector<Eigen::MatrixXd> samples(static_cast<std::size_t>(ns + 1), Eigen::MatrixXd::Zero(n, n));
+  for (long k = 0; k <= ns; ++k) {
+    int at = 0;
+    for (const auto& b : blocks) {
+      const auto m = b.kernel->dim();
+      if (b.kernel->dt() != dt)
+        samples[static_cast<std::size_t>(k)].block(at, at, m, m) = b.kernel->at(dt * static_cast<double>(k));
+      else if (static_cast<std::size_t>(k) < b.kernel->samples().size())
+        samples[static_cast<std::size_t>(k)].block(at, at, m, m) =
+            b.kernel->samples()[static_cast<std::size_t>(k)];
+      at += static_cast<int>(m);
+    }
+  }
+  KernelOptions ko;
+  ko.allow_truncation = true;  // each block was checked on its own
+  return RetardationKernel::from_samples(dt, std::move(samples), ko);
+}
+
+/// The block-diagonal union of per-block fits (orders add; the figures are the worst block's).
+RadiationStateSpace block_union(const std::vector<RadiationStateSpace>& fits,
+                                const std::vector<BlockKernel>& blocks) {
+  if (fits.size() == 1) return fits.front();
+  RadiationStateSpace u;
+  Eigen::Index no = 0, nm = 0;
+  for (const auto& f : fits) no += f.A.rows(), nm += f.B.cols();
+  u.A = Eigen::MatrixXd::Zero(no, no);
+  u.B = Eigen::MatrixXd::Zero(no, nm);
+  u.C = Eigen::MatrixXd::Zero(nm, no);
+  u.stable = u.passive = true;
+  u.max_pole_real = -std::numeric_limits<double>::infinity();
+  u.min_damping_eig = std::numeric_limits<double>::infinity();
+  Eigen::Index o = 0, m = 0;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const auto& f = fits[i];
+    u.A.block(o, o, f.A.rows(), f.A.cols()) = f.A;
+    u.B.block(o, m, f.B.rows(), f.B.cols()) = f.B;
+    u.C.block(m, o, f.C.rows(), f.C.cols()) = f.C;
+    u.order += f.order;
+    u.era_dt = std::max(u.era_dt, f.era_dt);
+    u.fit_error = std::max(u.fit_error, f.fit_error);
+    u.max_pole_real = std::max(u.max_pole_real, f.max_pole_real);
+    u.min_damping_eig = std::min(u.min_damping_eig, f.min_damping_eig);
+    u.max_damping_norm = std::max(u.max_damping_norm, f.max_damping_norm);
+    u.stable = u.stable && f.stable;
+    u.passive = u.passive && f.passive;
+    for (const auto& r : f.report) u.report.push_back(blocks[i].check.block + " block: " + r);
+    o += f.A.rows();
+    m += f.B.cols();
+  }
+  return u;
+}
+
 std::vector<double> periods_of(const Eigen::VectorXd& lambda) {
   std::vector<double> t;
   for (Eigen::Index i = 0; i < lambda.size(); ++i)
@@ -53,9 +204,9 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
   const int q = an.basis().size(), qs = an.sloshing().count(), nfull = q + qs;
   TimeDomainModel td;
   td.radiation = sim.radiation;
-  if (sc.damping.soil_dashpots)
+  if (sc.damping.soil_dashpots && model.soil.rigid)
     throw InputError(sc.source_file, "damping.soil_dashpots", "true",
-                     "soil dashpots are not implemented yet: use damping.structural_ratio or false");
+                     "the model's soil is rigid (soil.rigid = true): there is no foundation to damp");
 
   // omega_0: the first coupled eigenfrequency unless given.
   td.frozen_omega = sim.frozen_omega > 0 ? sim.frozen_omega : an.coupled_modes(1).front().omega;
@@ -72,11 +223,31 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
                      "keeps no mode: the longest period is " + std::to_string(all_periods.front()) + " s");
   td.modes = keep;
   td.Phi = modes.vectors.leftCols(keep);
+  // Physical scale of each retained mode: eta_i is the largest of its tip displacement, base
+  // displacement and wall elevation (m), so that atol is an absolute tolerance in metres.
+  {
+    Eigen::VectorXd v0, d10, d20;
+    Eigen::RowVectorXd scale = Eigen::RowVectorXd::Zero(keep);
+    for (double z : {model.tower.length, 0.0}) {
+      an.basis().evaluate_all(z, v0, d10, d20);
+      scale = scale.cwiseMax((v0.transpose() * td.Phi.topRows(q)).cwiseAbs());
+    }
+    if (qs > 0) scale = scale.cwiseMax(td.Phi.bottomRows(qs).colwise().sum().cwiseAbs());
+    const double floor = 1e-9 * std::max(scale.maxCoeff(), std::numeric_limits<double>::min());
+    td.mode_scale = scale.cwiseMax(floor).transpose();
+    td.Phi = td.Phi * td.mode_scale.cwiseInverse().asDiagonal();
+  }
   td.retained_periods.assign(all_periods.begin(), all_periods.begin() + keep);
   for (int i = keep; i < std::min(nfull, keep + 3); ++i)
     td.dropped_periods.push_back(all_periods[static_cast<std::size_t>(i)]);
 
-  td.heave = !model.soil.rigid;
+  // Heave (32) is decoupled from the horizontal system: integrated only when excited.
+  bool heave_excited = sc.initial.kind == "heave";
+  for (const auto& l : sc.loads) heave_excited = heave_excited || l.direction == "vertical";
+  if (heave_excited && model.soil.rigid)
+    throw InputError(sc.source_file, sc.initial.kind == "heave" ? "initial.kind" : "load.direction",
+                     sc.initial.kind == "heave" ? "\"heave\"" : "\"vertical\"", "a rigid soil has no heave");
+  td.heave = !model.soil.rigid && heave_excited;
   const int n = keep + (td.heave ? 1 : 0);
   const Eigen::MatrixXd Phib = td.Phi.topRows(q);
 
@@ -118,31 +289,56 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
     td.system.C = C;
   }
 
-  // Radiation kernel K_r(t) = (2/pi) int B(omega) cos(omega t) d omega, projected on the retained modes.
-  if ((sim.radiation == "convolution" || sim.radiation == "state-space") && model.has_sea() &&
-      an.external().level() != "strip") {
-    const double wmax = sim.kernel_omega_max > 0 ? sim.kernel_omega_max : 12.0;
-    const int nw = sim.kernel_frequencies;
-    std::vector<Eigen::MatrixXd> B;
-    for (int i = 0; i <= nw; ++i) {
-      const double w = wmax * i / nw;
-      td.kernel_omega.push_back(w);
-      Eigen::MatrixXd Br = Eigen::MatrixXd::Zero(n, n);
-      if (i > 0) Br.topLeftCorner(keep, keep) = Phib.transpose() * an.external().damping(w) * Phib;
-      if (td.heave && i > 0) Br(keep, keep) = heave_coefficients(an, w).damping;
-      B.push_back(0.5 * (Br + Br.transpose()));
-    }
-    KernelOptions ko;
-    ko.t_trunc = sim.kernel_duration > 0 ? sim.kernel_duration : 60.0;
-    ko.dt = std::min(0.05, kPi / wmax / 4);
-    ko.allow_truncation = sim.allow_kernel_truncation;
-    td.kernel = std::make_shared<RetardationKernel>(RetardationKernel::from_damping(td.kernel_omega, B, ko));
+  // Radiation kernel K_r(t) = (2/pi) int B(omega) cos(omega t) d omega, projected on the retained modes
+  // (horizontal block) and heave, each block with its own frequency grid and checks.
+  const bool with_kernel = (sim.radiation == "convolution" || sim.radiation == "state-space") &&
+                           model.has_sea() && an.external().level() != "strip";
+  if (with_kernel) {
+    // The kernel is built on the mass-normalised modes (balanced entries for the checks and the fit);
+    // P maps the metre-scaled velocities onto them: v_r = P eta', P = diag(1 / s_i) (1 for heave).
+    const Eigen::MatrixXd Phin = Phib * td.mode_scale.asDiagonal();
+    std::vector<BlockKernel> blocks;
+    blocks.push_back(block_kernel(
+        "horizontal",
+        [&](double w) -> Eigen::MatrixXd { return Phin.transpose() * an.external().damping(w) * Phin; }, sc));
+    td.kernel_omega = blocks.back().omega;
+    if (td.heave)
+      blocks.push_back(block_kernel(
+          "heave",
+          [&](double w) -> Eigen::MatrixXd {
+            return Eigen::MatrixXd::Constant(1, 1, heave_coefficients(an, w).damping);
+          },
+          sc));
+    for (const auto& b : blocks) td.kernel_checks.push_back(b.check);
+    td.kernel = std::make_shared<RetardationKernel>(merge_blocks(blocks, n));
     td.system.radiation.P = Eigen::MatrixXd::Identity(n, n);
+    td.system.radiation.P.topLeftCorner(keep, keep) = td.mode_scale.cwiseInverse().asDiagonal();
     if (sim.radiation == "convolution") {
       td.system.radiation.model = RadiationModel::Convolution;
       td.system.radiation.kernel = td.kernel;
     } else {
-      td.fit = std::make_shared<RadiationStateSpace>(fit_state_space(*td.kernel));
+      // One ERA fit per block (the heave entry is ~1e8 times the modal ones), block-diagonal union.
+      std::vector<RadiationStateSpace> fits;
+      // Stability is required of the ERA candidates; passivity is enforced afterwards: a block whose
+      // fitted damping Re H(iw) dips below 0 on the check grid (by ~1e-4 of max |B| near w = 0, where
+      // B vanishes: the fit error of the kernel, itself truncated at 1e-3) gets the constant shift
+      // d = -min eig Re H added as a frequency-independent dashpot d P^T P in C (reported).
+      FitOptions fo;
+      fo.require_passive = false;
+      Eigen::Index at = 0;
+      if (td.system.C.size() == 0) td.system.C = Eigen::MatrixXd::Zero(n, n);
+      for (const auto& b : blocks) {
+        fo.check_omega.clear();  // passivity grid: [0, 2 omega_max of the block's B(omega)]
+        for (int i = 0; i <= 4000; ++i) fo.check_omega.push_back(2 * b.check.omega_max * i / 4000);
+        fits.push_back(fit_state_space(*b.kernel, fo));
+        const double shift = std::max(0.0, -fits.back().min_damping_eig);
+        const Eigen::Index mb = b.kernel->dim();
+        const Eigen::MatrixXd Pb = td.system.radiation.P.middleRows(at, mb);
+        td.system.C += shift * Pb.transpose() * Pb;
+        td.passivity_shift.push_back(shift);
+        at += mb;
+      }
+      td.fit = std::make_shared<RadiationStateSpace>(block_union(fits, blocks));
       td.system.radiation.model = RadiationModel::StateSpace;
       td.system.radiation.state_space = td.fit;
     }
@@ -172,6 +368,17 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
   td.heave_displacement = Eigen::RowVectorXd::Zero(n);
   if (td.heave) td.heave_displacement[keep] = 1.0;
 
+  // Soil dashpots at the foundation (README, "Time domain"): a horizontal force -c_x d/dt W(0, t) and
+  // a moment -c_r d/dt dW/dz(0, t), i.e. C += c_x w0^T w0 + c_r r0^T r0 with the output rows w0 of
+  // W(0) and r0 of dW/dz(0); c_z on heave.
+  if (sc.damping.soil_dashpots) {
+    td.dashpots = soil_dashpots(model.soil);
+    if (td.system.C.size() == 0) td.system.C = Eigen::MatrixXd::Zero(n, n);
+    td.system.C += td.dashpots[0] * td.base_displacement.transpose() * td.base_displacement +
+                   td.dashpots[1] * td.base_rotation.transpose() * td.base_rotation;
+    if (td.heave) td.system.C(keep, keep) += td.dashpots[2];
+  }
+
   // Loads: a horizontal force at z does work F W(z) = F xi(z) . b; a vertical one drives heave.
   for (const auto& l : sc.loads) {
     Eigen::VectorXd col = Eigen::VectorXd::Zero(n);
@@ -193,6 +400,10 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
     });
   }
   if (td.system.F.size() == 0) td.system.F = Eigen::MatrixXd::Zero(n, 0);
+  // A pulse must not be stepped over (from rest the solver's step grows without bound).
+  td.max_step = sim.max_step;
+  for (const auto& l : sc.loads)
+    td.max_step = td.max_step > 0 ? std::min(td.max_step, l.duration / 4) : l.duration / 4;
 
   // Initial state.
   td.q0 = Eigen::VectorXd::Zero(n);
@@ -224,8 +435,9 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
       throw InputError(sc.source_file, "initial.kind", "\"sloshing\"", "the model has no contained liquid");
     Eigen::VectorXd full = Eigen::VectorXd::Zero(nfull);
     full[q + init.mode - 1] = init.value;
-    // Project on the retained modes (M-orthonormal): eta = Phi^T M_frozen q.
-    td.q0.head(keep) = td.Phi.transpose() * frozen.M * full;
+    // Project on the retained modes (M-orthogonal): eta = (Phi^T M Phi)^-1 Phi^T M_frozen q.
+    const Eigen::MatrixXd Mr = td.Phi.transpose() * frozen.M * td.Phi;
+    td.q0.head(keep) = Mr.ldlt().solve(td.Phi.transpose() * frozen.M * full);
   } else if (init.kind == "heave") {
     if (!td.heave) throw InputError(sc.source_file, "initial.kind", "\"heave\"", "a rigid soil has no heave");
     td.q0[keep] = init.value;
@@ -234,6 +446,10 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
   // Eigen-periods of the matrices actually integrated.
   EigenPairs integrated = solve_symmetric_definite(K, M);
   td.frozen_periods = periods_of(integrated.values);
+  td.atol_scale = Eigen::VectorXd::Ones(2 * n);
+  for (int i = 0; i < keep; ++i)
+    td.atol_scale[n + i] = 2 * kPi / td.retained_periods[static_cast<std::size_t>(i)];
+  if (td.heave) td.atol_scale[n + keep] = std::sqrt(K(keep, keep) / M(keep, keep));
   return td;
 }
 

@@ -19,6 +19,20 @@
 
 namespace monotower {
 
+/// One block of the retardation kernel (horizontal modes, heave) and its two truncation checks.
+struct KernelCheck {
+  std::string block;                 // "horizontal" | "heave"
+  double omega_max = 0, domega = 0;  // rad/s: B(omega) on omega_max * i / N, i = 0..N
+  int frequencies = 0;               // N
+  double t_trunc = 0, dt = 0;        // s
+  double r_omega = 0;                // |B(omega_max)|_F / max |B|_F
+  double r_t = 0;                    // |K(t_trunc)|_F / max |K|_F
+  double r_nyquist = 0;              // share of int |B| above pi / dt
+  double limit = 1e-3;
+  bool passed = false;
+  std::vector<std::string> warnings;
+};
+
 struct TimeDomainModel {
   LinearSystem system;                   // in modal coordinates (+ heave last when present)
   Eigen::VectorXd q0, v0;                // initial state
@@ -35,7 +49,18 @@ struct TimeDomainModel {
   Eigen::RowVectorXd heave_displacement;
   std::shared_ptr<RetardationKernel> kernel;
   std::shared_ptr<RadiationStateSpace> fit;
-  std::vector<double> kernel_omega;  // rad/s grid of B(omega)
+  /// Per kernel block: the constant damping d >= 0 added so that Re H(iw) + d >= 0 on the check grid
+  /// (passivity enforcement of the state-space fit; its dashpot d P^T P is in system.C).
+  std::vector<double> passivity_shift;
+  std::vector<double> kernel_omega;  // rad/s grid of B(omega) (horizontal block)
+  std::vector<KernelCheck> kernel_checks;
+  /// Absolute-tolerance factors for the integrator (IntegratorSettings::atol_scale): 1 on every
+  /// displacement (m), omega_i on the velocity of mode i (heave: its own omega), so that atol is a
+  /// displacement tolerance in metres throughout.
+  Eigen::VectorXd atol_scale;
+  double max_step = 0;  ///< s, for the integrator: the scenario's, at most a quarter of the shortest pulse
+  Eigen::VectorXd mode_scale;  // s_i: eta_i (m) = s_i x the mass-normalised coordinate
+  Eigen::Vector3d dashpots = Eigen::Vector3d::Zero();  // c_x (N s/m), c_r (N m s/rad), c_z (N s/m)
   std::string radiation;
 };
 

@@ -107,6 +107,16 @@ class Assembled {
     frm_.resize(m_);
   }
   Eigen::Index size() const { return 2 * n_ + nr_; }
+  /// Absolute tolerances: atol on q and q'; on a radiation state x_i, atol |(B_r P)_i| / |row i of A_r|
+  /// (x_i ~ B_r v / |pole|: the same absolute accuracy as the velocities it integrates).
+  void absolute_tolerances(double atol, const Eigen::VectorXd& scale, double* out) const {
+    for (Eigen::Index i = 0; i < 2 * n_; ++i) out[i] = atol * (scale.size() == 2 * n_ ? scale[i] : 1.0);
+    for (Eigen::Index i = 0; i < nr_; ++i) {
+      const double b = BrP_.row(i).lpNorm<Eigen::Infinity>();
+      const double a = sys_.radiation.state_space->A.row(i).norm();
+      out[2 * n_ + i] = b > 0 && a > 0 ? atol * b / a : atol;
+    }
+  }
   RadiationConvolution* convolution() { return conv_.get(); }
   std::string error;
 
@@ -324,6 +334,10 @@ void check_input(const LinearSystem& s, const Eigen::VectorXd& q0, const Eigen::
         fmt::format("time integration: settings {}: rtol, atol, duration, sample_interval and "
                     "max_steps must be > 0, max_step >= 0",
                     o.describe()));
+  if (o.atol_scale.size() &&
+      (o.atol_scale.size() != 2 * n || !(o.atol_scale.array() > 0).all() || !o.atol_scale.allFinite()))
+    throw InputError(fmt::format("time integration: atol_scale has {} entries; need 2 n = {}, all > 0",
+                                 o.atol_scale.size(), 2 * n));
 }
 
 std::vector<double> sample_times(const IntegratorSettings& o) {
@@ -438,7 +452,9 @@ void run_cvode(const LinearSystem& sys, const Eigen::VectorXd& q0, const Eigen::
   check_setup(CVodeSetErrHandlerFn(cv, capture_error, &sun_msg), "CVodeSetErrHandlerFn", false);
   check_setup(CVodeInit(cv, cv_rhs, 0.0, y.get()), "CVodeInit", false);
   check_setup(CVodeSetUserData(cv, &a), "CVodeSetUserData", false);
-  check_setup(CVodeSStolerances(cv, o.rtol, o.atol), "CVodeSStolerances", false);
+  NVector abstol(created(N_VNew_Serial(N, ctx), "a vector"));
+  a.absolute_tolerances(o.atol, o.atol_scale, N_VGetArrayPointer(abstol.get()));
+  check_setup(CVodeSVtolerances(cv, o.rtol, abstol.get()), "CVodeSVtolerances", false);
   check_setup(CVodeSetStopTime(cv, o.duration), "CVodeSetStopTime", false);
   if (o.max_step > 0.0) check_setup(CVodeSetMaxStep(cv, o.max_step), "CVodeSetMaxStep", false);
   Matrix J;
@@ -520,7 +536,9 @@ void run_ida(const LinearSystem& sys, const Eigen::VectorXd& q0, const Eigen::Ve
   check_setup(IDASetErrHandlerFn(ida, capture_error, &sun_msg), "IDASetErrHandlerFn", true);
   check_setup(IDAInit(ida, ida_res, 0.0, y.get(), yp.get()), "IDAInit", true);
   check_setup(IDASetUserData(ida, &a), "IDASetUserData", true);
-  check_setup(IDASStolerances(ida, o.rtol, o.atol), "IDASStolerances", true);
+  NVector abstol(created(N_VNew_Serial(N, ctx), "a vector"));
+  a.absolute_tolerances(o.atol, o.atol_scale, N_VGetArrayPointer(abstol.get()));
+  check_setup(IDASVtolerances(ida, o.rtol, abstol.get()), "IDASVtolerances", true);
   check_setup(IDASetStopTime(ida, o.duration), "IDASetStopTime", true);
   check_setup(IDASetId(ida, id.get()), "IDASetId", true);
   if (o.max_step > 0.0) check_setup(IDASetMaxStep(ida, o.max_step), "IDASetMaxStep", true);

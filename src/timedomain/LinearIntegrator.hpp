@@ -55,9 +55,12 @@ struct LinearSystem {
 
 struct IntegratorSettings {
   Method method = Method::CvodeBdf;
-  bool adams_newton = false;      ///< CvodeAdams: Newton + dense instead of fixed point
-  double rtol = 1e-8;             ///< relative tolerance
-  double atol = 1e-10;            ///< absolute tolerance (all components)
+  bool adams_newton = false;  ///< CvodeAdams: Newton + dense instead of fixed point
+  double rtol = 1e-8;         ///< relative tolerance
+  double atol = 1e-10;        ///< absolute tolerance (all components)
+  /// Optional 2n factors (q, then q'): atol_i = atol * atol_scale_i (e.g. omega_i on the velocity of
+  /// mode i, so that atol is a displacement tolerance throughout); empty: all 1.
+  Eigen::VectorXd atol_scale;
   double max_step = 0.0;          ///< [s]; 0: no limit
   double sample_interval = 0.01;  ///< [s] output spacing
   double duration = 10.0;         ///< [s] end time (start is 0)

@@ -1,0 +1,324 @@
+// Tests of the assembled Draugen time-domain model (scenario -> TimeDomainModel -> integrator), issue 4:
+// exact solutions of the integrated linear system (modal superposition computed here with Eigen's
+// generalised eigen-solver, independent of src/ integrators), energy conservation, agreement of the
+// three integrators, direct convolution vs state-space radiation, Kramers-Kronig causality of the
+// kernel, the effect of the mode cut-off, and the soil dashpots against the damped-oscillator closed
+// form. Each check prints its measured figure (README, "Time domain", quotes them).
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "eigen/EigenAnalysis.hpp"
+#include "scenario/Scenario.hpp"
+#include "statespace/TimeDomainModel.hpp"
+#include "timedomain/LinearIntegrator.hpp"
+
+using namespace monotower;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+const std::string kSource = MONOTOWER_SOURCE_DIR;
+const std::string kFreeDecay = kSource + "/scenarios/draugen-free-decay.toml";
+
+struct Run {
+  Scenario sc;
+  std::unique_ptr<EigenAnalysis> an;
+  TimeDomainModel td;
+};
+
+/// The scenario with --set style overrides, analysed at the Trefftz level (as `simulate` does).
+std::unique_ptr<Run> prepare(const std::vector<std::string>& sets, const std::string& scenario = kFreeDecay) {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parse_override(s));
+  auto r = std::make_unique<Run>();
+  r->sc = load_scenario(scenario, o);
+  AnalysisOptions opt;
+  opt.external = "trefftz";
+  opt.internal = "trefftz";
+  r->an = std::make_unique<EigenAnalysis>(r->sc.model, opt);
+  r->td = build_time_domain(*r->an, r->sc);
+  return r;
+}
+
+IntegratorSettings settings(const Scenario& sc, const TimeDomainModel& td, Method m) {
+  IntegratorSettings s;
+  s.atol_scale = td.atol_scale;
+  s.method = m;
+  s.rtol = sc.simulation.rtol;
+  s.atol = sc.simulation.atol;
+  s.duration = sc.simulation.duration;
+  s.sample_interval = sc.simulation.sample_interval;
+  s.max_step = td.max_step;
+  return s;
+}
+
+std::vector<double> tip_of(const TimeDomainModel& td, const IntegrationResult& res) {
+  std::vector<double> t;
+  for (const auto& s : res.samples) t.push_back(td.tip_displacement.dot(s.q));
+  return t;
+}
+
+/// max |a - b| / max |b| over the common samples.
+double rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  REQUIRE(a.size() == b.size());
+  double d = 0, m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    d = std::max(d, std::abs(a[i] - b[i])), m = std::max(m, std::abs(b[i]));
+  return d / m;
+}
+
+/// Exact solution of M q'' + K q = 0 by modal superposition: K phi = w^2 M phi, phi^T M phi = 1,
+/// q(t) = sum_k phi_k [ (phi_k^T M q0) cos(w_k t) + (phi_k^T M v0) sin(w_k t) / w_k ].
+std::vector<double> exact_tip(const TimeDomainModel& td, const std::vector<double>& times) {
+  const MatrixXd& M = td.system.M;
+  Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(td.system.K, M);
+  const MatrixXd& Phi = es.eigenvectors();
+  const VectorXd w = es.eigenvalues().cwiseSqrt();
+  const VectorXd a = Phi.transpose() * M * td.q0, b = Phi.transpose() * M * td.v0;
+  const Eigen::RowVectorXd c = td.tip_displacement * Phi;
+  std::vector<double> out;
+  for (double t : times) {
+    double y = 0;
+    for (Eigen::Index k = 0; k < w.size(); ++k)
+      y += c[k] * (a[k] * std::cos(w[k] * t) + b[k] * std::sin(w[k] * t) / w[k]);
+    out.push_back(y);
+  }
+  return out;
+}
+
+double energy(const TimeDomainModel& td, const Sample& s) {
+  return 0.5 * s.qd.dot(td.system.M * s.qd) + 0.5 * s.q.dot(td.system.K * s.q);
+}
+
+}  // namespace
+
+// Exact solution: the frozen system (constant A(omega_0), no radiation damping) is undamped and
+// linear; its tip history is the modal superposition above. Tolerance 1e-6 (issue 4) at rtol 1e-10;
+// energy drift < 1e-6 relative over 1000 s (issue 4: the undamped system conserves T + V exactly).
+// Reduced model: the modes above 0.2 s (the default; the cut-off test below bounds the effect). CVODE
+// Adams: BDF's numerical dissipation at rtol 1e-10 is itself ~1e-6 per 1000 s (measured 1.0e-6).
+TEST_CASE("frozen Draugen: CVODE tip history equals the modal superposition; energy conserved",
+          "[draugen][exact]") {
+  // "none" (no external water: lighter, shorter periods, a full modal M) needs rtol 1e-11 for the same
+  // figures; at 1e-10 it gives 1.2e-6 and 2.4e-6 (measured).
+  for (const char* rad : {"frozen", "none"}) {
+    auto rp = prepare({std::string("simulation.radiation=\"") + rad + "\"", "simulation.duration=1000",
+                       std::string("simulation.rtol=") + (rad[0] == 'f' ? "1e-10" : "1e-11"),
+                       "simulation.atol=1e-13", "simulation.mode_cutoff_period=0.2"});
+    Run& r = *rp;
+    IntegrationResult res =
+        integrate(r.td.system, r.td.q0, r.td.v0, settings(r.sc, r.td, Method::CvodeAdams));
+    REQUIRE(res.ok);
+    std::vector<double> times;
+    for (const auto& s : res.samples) times.push_back(s.t);
+    const double err = rel_diff(tip_of(r.td, res), exact_tip(r.td, times));
+    const double E0 = energy(r.td, res.samples.front());
+    double drift = 0;
+    for (const auto& s : res.samples) drift = std::max(drift, std::abs(energy(r.td, s) - E0) / E0);
+    std::printf(
+        "radiation %s, %d modes, 1000 s, Adams rtol %g: max|dtip|/max|tip| = %.3g, energy drift %.3g, %ld "
+        "steps\n",
+        rad, r.td.modes, r.sc.simulation.rtol, err, drift, res.stats.steps);
+    CHECK(err < 1e-6);
+    CHECK(drift < 1e-6);
+  }
+}
+
+// CVODE BDF, CVODE Adams and IDA on the same 100-s frozen run agree within 1e-6 (issue 4), each
+// compared with the exact solution as well.
+TEST_CASE("CVODE BDF, Adams and IDA agree on a 100-s Draugen free decay", "[draugen][integrators]") {
+  auto rp = prepare({"simulation.radiation=\"frozen\"", "simulation.duration=100", "simulation.rtol=1e-10",
+                     "simulation.atol=1e-13", "simulation.mode_cutoff_period=0.2"});
+  Run& r = *rp;
+  std::vector<std::vector<double>> tips;
+  std::vector<double> times;
+  for (Method m : {Method::CvodeBdf, Method::CvodeAdams, Method::Ida}) {
+    IntegrationResult res = integrate(r.td.system, r.td.q0, r.td.v0, settings(r.sc, r.td, m));
+    REQUIRE(res.ok);
+    tips.push_back(tip_of(r.td, res));
+    if (times.empty())
+      for (const auto& s : res.samples) times.push_back(s.t);
+  }
+  const auto exact = exact_tip(r.td, times);
+  const double ba = rel_diff(tips[1], tips[0]), bi = rel_diff(tips[2], tips[0]),
+               ai = rel_diff(tips[2], tips[1]);
+  std::printf("100 s: BDF-Adams %.3g, BDF-IDA %.3g, Adams-IDA %.3g; vs exact: %.3g %.3g %.3g\n", ba, bi, ai,
+              rel_diff(tips[0], exact), rel_diff(tips[1], exact), rel_diff(tips[2], exact));
+  CHECK(ba < 1e-6);
+  CHECK(bi < 1e-6);
+  CHECK(ai < 1e-6);
+}
+
+// Modal truncation: the tip response of the default cut-off (0.05 s) against a coarser one (0.2 s)
+// over 100 s of the frozen free decay. The dropped modes (periods 0.05-0.2 s) take part through the
+// static deflection only, where their share goes as (T_i / T_1)^2 < 1e-2; bound 1e-2.
+TEST_CASE("two mode cut-offs give the same tip response", "[draugen][cutoff]") {
+  std::vector<double> tip[2];
+  int modes[2];
+  double cut[2] = {0.05, 0.2};
+  for (int k = 0; k < 2; ++k) {
+    auto rp = prepare({"simulation.radiation=\"frozen\"", "simulation.duration=100",
+                       "simulation.mode_cutoff_period=" + std::to_string(cut[k])});
+    Run& r = *rp;
+    IntegrationResult res = integrate(r.td.system, r.td.q0, r.td.v0, settings(r.sc, r.td, Method::CvodeBdf));
+    REQUIRE(res.ok);
+    tip[k] = tip_of(r.td, res);
+    modes[k] = r.td.modes;
+  }
+  const double d = rel_diff(tip[1], tip[0]);
+  std::printf(
+      "mode cut-off 0.05 s (%d modes) vs 0.2 s (%d modes), 100 s frozen free decay: max|dtip|/max|tip| = "
+      "%.3g\n",
+      modes[0], modes[1], d);
+  CHECK(modes[1] < modes[0]);
+  CHECK(d < 1e-2);
+}
+
+// Direct convolution (the reference) and the state-space realisation agree within 1 % on the tip over
+// 300 s of the Draugen free decay (issue 4); the fit is stable (every pole Re < 0, computed here from
+// A) and passive (smallest eigenvalue of Re H(i w) >= -1e-4 max|Re H| on a grid, H evaluated here).
+// With radiation the mechanical energy never exceeds its initial value, the radiated work stays >= 0,
+// and kinetic + potential + radiated stays constant within 1e-4 (issue 4).
+TEST_CASE("convolution and state-space radiation agree on 300 s of Draugen; energy balance",
+          "[draugen][radiation]") {
+  std::vector<double> tip[2];
+  const char* kinds[2] = {"convolution", "state-space"};
+  for (int k = 0; k < 2; ++k) {
+    auto rp = prepare({std::string("simulation.radiation=\"") + kinds[k] + "\"", "simulation.duration=300",
+                       "simulation.rtol=1e-10", "simulation.atol=1e-13"});
+    Run& r = *rp;
+    IntegrationResult res = integrate(r.td.system, r.td.q0, r.td.v0, settings(r.sc, r.td, Method::CvodeBdf));
+    REQUIRE(res.ok);
+    tip[k] = tip_of(r.td, res);
+    // Energy: E = T + V, R = int q'^T f_rad dt (trapezoid over the 20-Hz samples).
+    const double E0 = energy(r.td, res.samples.front());
+    double R = 0, worst_balance = 0, max_E = 0, min_R = 0;
+    for (std::size_t i = 0; i < res.samples.size(); ++i) {
+      const Sample& s = res.samples[i];
+      if (i > 0) {
+        const Sample& p = res.samples[i - 1];
+        // radiated + dissipated by C (the passivity shift of the state-space fit is a dashpot in C)
+        auto power = [&](const Sample& x) {
+          return x.qd.dot(x.f_rad) + (r.td.system.C.size() ? x.qd.dot(r.td.system.C * x.qd) : 0.0);
+        };
+        R += 0.5 * (s.t - p.t) * (power(s) + power(p));
+      }
+      const double E = energy(r.td, s);
+      worst_balance = std::max(worst_balance, std::abs(E + R - E0) / E0);
+      max_E = std::max(max_E, E / E0);
+      min_R = std::min(min_R, R / E0);
+    }
+    std::printf(
+        "%s, %d modes, 300 s: E(end)/E0 = %.4f, max E/E0 = %.8f, min R/E0 = %.3g, max|T+V+R-E0|/E0 = %.3g, "
+        "%ld steps, %.2f s wall\n",
+        kinds[k], r.td.modes, energy(r.td, res.samples.back()) / E0, max_E, min_R, worst_balance,
+        res.stats.steps, res.stats.wall_seconds);
+    CHECK(max_E <= 1.0 + 1e-6);
+    CHECK(min_R >= -1e-6);
+    CHECK(worst_balance < 1e-4);
+    if (r.td.fit) {
+      const auto& f = *r.td.fit;
+      Eigen::EigenSolver<MatrixXd> es(f.A, false);
+      const double max_re = es.eigenvalues().real().maxCoeff();
+      double min_eig = 1e300, max_norm = 0;
+      for (int i = 0; i <= 4000; ++i) {
+        const double w = 40.0 * i / 4000;
+        Eigen::MatrixXcd R = -f.A.cast<std::complex<double>>();
+        R.diagonal().array() += std::complex<double>(0, w);
+        Eigen::MatrixXcd H =
+            f.C.cast<std::complex<double>>() * R.partialPivLu().solve(f.B.cast<std::complex<double>>());
+        H.diagonal().array() += r.td.passivity_shift.front();  // the constant damping added to the fit
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> se(0.5 * (H + H.adjoint()));
+        min_eig = std::min(min_eig, se.eigenvalues().minCoeff());
+        max_norm = std::max(max_norm, se.eigenvalues().cwiseAbs().maxCoeff());
+      }
+      std::printf(
+          "state-space fit: order %d, fit error %.3g, max Re(pole) %.3g 1/s, passivity shift %.3g of max |Re "
+          "H|, "
+          "min eig (Re H + shift) / max |Re H| = %.3g on [0, 40] rad/s\n",
+          f.order, f.fit_error, max_re, r.td.passivity_shift.front() / max_norm, min_eig / max_norm);
+      CHECK(max_re < 0);
+      CHECK(min_eig >= -1e-6 * max_norm);  // grid points differ from the fit's own check grid
+    }
+  }
+  const double d = rel_diff(tip[1], tip[0]);
+  std::printf("convolution vs state space, 300 s: max|dtip|/max|tip| = %.3g\n", d);
+  CHECK(d < 0.01);
+}
+
+// Kramers-Kronig (causality of the kernel): A(w) - A(inf) = -(1/w) int_0^inf K_r(t) sin(w t) dt,
+// rebuilt from the kernel samples, matches the directly computed A(w) projected on the retained
+// modes within 2 % in ||dA||_F / ||A||_F, over the band where |B(w)|_F > 1e-3 max |B|_F (issue 4).
+TEST_CASE("Kramers-Kronig: A(omega) rebuilt from the Draugen kernel matches the direct A(omega)",
+          "[draugen][kernel]") {
+  auto rp = prepare({"simulation.radiation=\"convolution\"", "simulation.duration=1"});
+  Run& r = *rp;
+  REQUIRE(r.td.kernel);
+  const int q = r.an->basis().size();
+  // The kernel acts on the mass-normalised modes: Phi_n = Phi diag(s) (td.mode_scale).
+  const MatrixXd Phib = r.td.Phi.topRows(q) * r.td.mode_scale.asDiagonal();
+  const int m = r.td.modes;
+  const MatrixXd Ainf = Phib.transpose() * r.an->external().added_mass_infinity() * Phib;
+  double bmax = 0;
+  std::vector<double> ws;
+  for (int i = 1; i <= 120; ++i) ws.push_back(0.1 * i);
+  std::vector<double> bn;
+  for (double w : ws)
+    bn.push_back((Phib.transpose() * r.an->external().damping(w) * Phib).norm()),
+        bmax = std::max(bmax, bn.back());
+  double worst = 0, worst_w = 0;
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    if (bn[i] < 1e-3 * bmax) continue;
+    const MatrixXd A = Phib.transpose() * r.an->external().added_mass(ws[i]) * Phib;
+    const MatrixXd Akk = Ainf + r.td.kernel->added_mass(ws[i]).topLeftCorner(m, m);
+    const double e = (Akk - A).norm() / A.norm();
+    if (e > worst) worst = e, worst_w = ws[i];
+  }
+  std::printf("Kramers-Kronig: max ||dA||_F/||A||_F = %.3g at %.2f rad/s (kernel t_trunc %.0f s)\n", worst,
+              worst_w, r.td.kernel->t_trunc());
+  CHECK(worst < 0.02);
+}
+
+// Soil dashpots: with one retained mode and no other damping the model is a damped oscillator
+// m x'' + c x' + k x = 0, c = c_x w0^2 + c_r r0^2 (w0, r0: base displacement and rotation of the mode),
+// with c_x = 4.6/(2-nu) rho V_s r^2, c_r = 0.4/(1-nu) rho V_s r^4 (Richart, Hall & Woods 1970) evaluated
+// here. Closed form: the tip peaks decay as exp(-zeta w_n t), zeta = c / (2 sqrt(k m)); the measured
+// decay rate over 60 s matches within 1 % (peak times resolved to the 20-Hz samples by a parabola).
+TEST_CASE("soil dashpots damp the first mode at the closed-form rate", "[draugen][dashpots]") {
+  auto rp = prepare({"simulation.radiation=\"none\"", "simulation.duration=60", "simulation.mode_count=1",
+                     "damping.soil_dashpots=true", "simulation.rtol=1e-10", "simulation.atol=1e-14"});
+  Run& r = *rp;
+  const Soil& s = r.sc.model.soil;
+  const double rho = s.density, G = s.shear_modulus, nu = s.poisson_ratio, a = s.foundation_radius;
+  const double Vs = std::sqrt(G / rho);
+  const double cx = 4.6 / (2 - nu) * rho * Vs * a * a, cr = 0.4 / (1 - nu) * rho * Vs * std::pow(a, 4);
+  const double w0 = r.td.base_displacement[0], r0 = r.td.base_rotation[0];
+  const double c = cx * w0 * w0 + cr * r0 * r0, k = r.td.system.K(0, 0), mm = r.td.system.M(0, 0);
+  const double zeta = c / (2 * std::sqrt(k * mm)), wn = std::sqrt(k / mm);
+  CHECK(std::abs(r.td.system.C(0, 0) - c) <= 1e-12 * c);
+  IntegrationResult res = integrate(r.td.system, r.td.q0, r.td.v0, settings(r.sc, r.td, Method::CvodeBdf));
+  REQUIRE(res.ok);
+  const auto tip = tip_of(r.td, res);
+  std::vector<double> pt, pv;  // positive peaks (parabolic refinement)
+  for (std::size_t i = 1; i + 1 < tip.size(); ++i)
+    if (tip[i] > tip[i - 1] && tip[i] >= tip[i + 1] && tip[i] > 0) {
+      const double y0 = tip[i - 1], y1 = tip[i], y2 = tip[i + 1], den = y0 - 2 * y1 + y2;
+      const double x = den != 0 ? 0.5 * (y0 - y2) / den : 0.0;
+      pt.push_back(res.samples[i].t + x * r.sc.simulation.sample_interval);
+      pv.push_back(y1 - 0.25 * (y0 - y2) * x);
+    }
+  REQUIRE(pt.size() >= 5);
+  const double rate = std::log(pv.front() / pv.back()) / (pt.back() - pt.front());
+  std::printf(
+      "dashpots: c_x = %.4g N s/m, c_r = %.4g N m s/rad, zeta_1 = %.4g; decay rate %.5g 1/s vs zeta w_n = "
+      "%.5g 1/s\n",
+      cx, cr, zeta, rate, zeta * wn);
+  CHECK(zeta > 1e-4);
+  CHECK(std::abs(rate - zeta * wn) < 0.01 * zeta * wn);
+}
