@@ -182,9 +182,12 @@ TEST_CASE("two mode cut-offs give the same tip response", "[draugen][cutoff]") {
 
 // Direct convolution (the reference) and the state-space realisation agree within 1 % on the tip over
 // 300 s of the Draugen free decay (issue 4); the fit is stable (every pole Re < 0, computed here from
-// A) and passive (smallest eigenvalue of Re H(i w) >= -1e-4 max|Re H| on a grid, H evaluated here).
-// With radiation the mechanical energy never exceeds its initial value, the radiated work stays >= 0,
-// and kinetic + potential + radiated stays constant within 1e-4 (issue 4).
+// A) and passive: the smallest eigenvalue of Re H(i w) + d, H = C (iw - A)^-1 B evaluated here on 4001
+// points of [0, 40] rad/s and d the constant damping the model adds (TimeDomainModel::passivity_shift), is
+// >= 0 (-1e-6 max|Re H| for the grid differing from the model's). With radiation the mechanical energy
+// never exceeds its initial value, the radiated (+ dissipated by C) work stays >= 0, and kinetic +
+// potential + radiated stays constant within 1e-4 (issue 4), at rtol 1e-10 (BDF at 1e-8 loses 2.5e-4 of
+// E0 to its own numerical dissipation in 300 s, measured with the strip level, i.e. without radiation).
 TEST_CASE("convolution and state-space radiation agree on 300 s of Draugen; energy balance",
           "[draugen][radiation]") {
   std::vector<double> tip[2];

@@ -116,9 +116,20 @@ def main():
     print(f"Pure ODE of the state-space run: {A.shape[0]} states, {a.scipy_duration:g} s, "
           f"expm reference {t_ref:.2f} s (products vs one expm at the end: {expm_consistency:.1e})")
     print()
-    print("| solver | rtol | wall s | max dtip/max tip | monotower speed-up |")
+    print("| solver | rtol | wall s | max dtip/max tip | monotower speed-up at equal or better accuracy |")
     print("|---|---|---|---|---|")
-    print(f"| monotower cvode-bdf | 1e-8 | {solver_m:.2f} | {np.max(np.abs(tip_m - ref)) / scale:.2e} | 1 |")
+    print(f"| monotower cvode-bdf, atol 1e-10 (scenario) | 1e-8 | {solver_m:.2f} | "
+          f"{np.max(np.abs(tip_m - ref)) / scale:.2e} | |")
+    fastest_matched = {}
+    for integ, rtol, atol in (("cvode-bdf", 1e-8, 1e-14), ("cvode-adams", 1e-8, 1e-14), ("cvode-adams", 1e-10, 1e-14),
+                              ("cvode-adams", 1e-12, 1e-16)):
+        out = os.path.join(tmp, "matched.h5")
+        _, solver, _, t2, tip2 = simulate(a.binary, "state-space", a.scipy_duration, out,
+                                          ("--set", f'simulation.integrator="{integ}"', "--set",
+                                           f"simulation.rtol={rtol}", "--set", f"simulation.atol={atol}"))
+        err = np.max(np.abs(tip2 - ref)) / scale
+        fastest_matched[(integ, rtol)] = (solver, err)
+        print(f"| monotower {integ}, atol {atol:g} | {rtol:g} | {solver:.2f} | {err:.2e} | |", flush=True)
     for method in ("Radau", "DOP853"):
         kw = {"jac": A} if method == "Radau" else {}
         t0 = time.perf_counter()
@@ -127,7 +138,10 @@ def main():
         wall = time.perf_counter() - t0
         tip = C @ sol.y
         err = np.max(np.abs(tip - ref)) / scale if sol.success and tip.shape == ref.shape else float("nan")
-        print(f"| SciPy {method} | 1e-8 | {wall:.2f} | {err:.2e} | {wall / solver_m:.0f}x |", flush=True)
+        # speed-up against the fastest monotower run at equal or better accuracy
+        best = min((w for w, e in fastest_matched.values() if e <= err), default=None)
+        ratio = f"{wall / best:.1f}x" if best else "no monotower run as accurate"
+        print(f"| SciPy {method}, atol 1e-10 | 1e-8 | {wall:.2f} | {err:.2e} | {ratio} |", flush=True)
 
 
 if __name__ == "__main__":
