@@ -22,7 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "eigen/EigenAnalysis.hpp"
 #include "model/InputError.hpp"
+#include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
 #include "spectral/Verification.hpp"
 
@@ -104,7 +106,7 @@ std::string simulate(const std::string& scenario, const std::string& name, const
 /// One row of the report stored in /verification.
 struct StoredMode {
   std::string kind;
-  double direct = 0, coupled = 0, fft = 0, pencil = 0, bins = 0, passed = 0;
+  double direct = 0, coupled = 0, fft = 0, pencil = 0, bins = 0, passed = 0, zeta = 0;
 };
 StoredMode stored(const std::string& file, const std::string& label) {
   const Hdf5Reader f(file);
@@ -114,7 +116,7 @@ StoredMode stored(const std::string& file, const std::string& label) {
       return {f.read_strings("/verification/kind")[i],   f.read("/verification/direct_period")[i],
               f.read("/verification/coupled_period")[i], f.read("/verification/fft_period")[i],
               f.read("/verification/pencil_period")[i],  f.read("/verification/fft_bin_offset")[i],
-              f.read("/verification/passed")[i]};
+              f.read("/verification/passed")[i],         f.read("/verification/damping_ratio")[i]};
   FAIL("mode " << label << " is not in the report of " << file);
   return {};
 }
@@ -325,4 +327,46 @@ TEST_CASE("verify: exit 1 when nothing is excited, 2 on bad input", "[verify][si
   CHECK(channel.code == 2);
   CHECK(channel.output.find("tip/no_such_channel") != std::string::npos);
   CHECK(std::count(channel.output.begin(), channel.output.end(), '\n') == 1);  // one-line error
+}
+
+// Reference: the frequency-domain analysis of the same model. Periods: the roots T_ck of (58), issue 5:
+// within 0.5 % (the time-domain system with Cummins' kernel has A(omega) and B(omega) at every frequency;
+// light damping shifts the undamped period by O(zeta^2)). Damping: the modal estimate from B(omega) at
+// the eigenfrequency, zeta_k = c_k / (2 omega_k m_k) with c_k = b^T B(omega_k) b and, by (58),
+// m_k = x^T [M_A 0; 0 E_A] x / omega_k^2, x = (b, beta) the coupled mode; issue 5: within 10 % for the
+// modes with zeta > 1e-3. Draugen free decay as shipped (direct convolution, cvode-bdf, rtol 1e-8), the
+// coupled modes above 0.5 s retained (for speed: 3 s instead of 13 s; T_c1, T_c2 move by < 1e-6).
+TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping within 10 % of B(omega)",
+          "[verify][simulate][radiation]") {
+  const std::string file = workspace().file("draugen_convolution.h5");
+  const RunResult r =
+      run("simulate scenarios/draugen-free-decay.toml --set simulation.mode_cutoff_period=0.5 -o " + file +
+          " --verify");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  REQUIRE(Hdf5Reader(file).attribute_string("/", "radiation") == "convolution");
+
+  AnalysisOptions options;
+  options.external = options.internal = "trefftz";  // as simulate
+  const EigenAnalysis an(load_model("models/draugen.toml"), options);
+  const std::vector<Mode> modes = an.coupled_modes(2);
+  const Eigen::MatrixXd& ma = an.structure().stiffness;
+  const Eigen::VectorXd ea = an.sloshing().stiffness_diagonal();
+  int damped = 0;
+  for (int k = 1; k <= 2; ++k) {
+    const Mode& m = modes[std::size_t(k - 1)];
+    const StoredMode s = stored(file, "Tc" + std::to_string(k));
+    const double c = m.weights.dot(an.external().damping(m.omega) * m.weights);
+    const double stiffness = m.weights.dot(ma * m.weights) + m.sloshing.dot(ea.asDiagonal() * m.sloshing);
+    const double zeta_fd = m.omega * c / (2.0 * stiffness);
+    CAPTURE(k, m.period, s.pencil, s.fft, s.zeta, zeta_fd);
+    CHECK(s.direct == m.period);
+    CHECK(rel(s.pencil, m.period) <= 5e-3);
+    CHECK(s.bins <= 0.25);
+    if (zeta_fd > 1e-3) {
+      ++damped;
+      CHECK(rel(s.zeta, zeta_fd) <= 0.10);
+    }
+  }
+  CHECK(damped == 2);  // both modes of the mixed pair radiate (zeta ~ 2e-3)
 }
