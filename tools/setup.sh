@@ -23,6 +23,15 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build --target monotower
 
 if [ "${1:-}" != "--no-run" ]; then
-  # The main job on the embedded default.
-  ./build/monotower eigen models/draugen.toml
+  # The main job, end to end: the Draugen free decay (output/draugen-free-decay.h5), its spectral check
+  # against the direct eigenvalues (exit 1 if a mode fails; the pictures are drawn all the same), the
+  # eigen-analysis with the mode shapes, and the pictures (output/*.png).
+  status=0
+  ./build/monotower simulate scenarios/draugen-free-decay.toml --verify || status=$?
+  [ "$status" -le 1 ] || exit "$status"
+  ./build/monotower eigen models/draugen.toml -o output/draugen-eigen.h5
+  /usr/bin/python3 tools/plot_time_history.py output/draugen-free-decay.h5
+  /usr/bin/python3 tools/plot_spectrum.py output/draugen-free-decay.h5
+  /usr/bin/python3 tools/plot_modes.py output/draugen-eigen.h5
+  exit "$status"
 fi
