@@ -17,7 +17,7 @@
 // FE(strip density in m(z)) against FE(strip A over the basis as the form).
 // Measured (beam_functions [40, 10, 8], 200 elements, matched external and heave solvers): strip level,
 // FE local density against FE projected form 2.8e-8 (T1), 4.9e-8 (T2), Ritz against FE 4.3e-6, 1.1e-5;
-// Trefftz level T1 = 4.0593554 s (FE) vs 4.0593359 s (Ritz), 4.8e-6; T2 = 1.5363124 vs 1.5362658, 3.0e-5.
+// Trefftz level T1 = 4.0583643 s (FE) vs 4.0583441 s (Ritz), 5.0e-6; T2 = 1.5544271 vs 1.5543613, 4.2e-5.
 // Tolerance 1e-4 relative (issue 2's FE tolerance for the first periods).
 #include <catch2/catch.hpp>
 #include <cmath>

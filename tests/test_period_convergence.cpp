@@ -12,14 +12,10 @@
 // refinement of every sequence moves every period by less than half a unit of its 4th significant figure
 // (e.g. 5e-4 s for T = 1.534 s), and the test prints whether the 5th holds as well. For Q and Q_s the trial
 // spaces are nested (Ritz), so the structural and coupled periods must not decrease (allowance 1e-9).
-// Measured: q2 and Q_s hold the 5th figure for every period, q3 for all but T_c0 (-8e-5 relative from
-// q3 = 40 to 60); Q from [30, 8, 6] to [40, 10, 8] moves T1, T2, T_c1, T_c2, T_c6 by 1.5e-4, 1.3e-4, 7e-5,
-// 8e-5, 1.2e-4 s (relative <= 8e-5: the 4th figure holds, the 5th not quite); q1 does not converge
-// monotonically: T1 = 4.11309 (q1 = 50), 4.05821 (60), 4.05546 (70), 4.05876 (80, the shipped value),
-// 4.05670 (90), 4.05654 (100), 4.05648 (110), 4.05645 (120), 4.05643 (130), 4.05641 (140), 4.05644 (160);
-// T2 drifts by ~1e-4 per 10 terms up to q1 = 140 (1.53415 at 120, 1.53386 at 140, 1.53409 at 160): the
-// internal Trefftz system (65) loses rank from q1 ~ 120 (InternalTrefftz.cpp). So the 4th figure holds
-// from q1 = 120 on, the 5th only for T1, and the shipped q1 = 80 is 5.7e-4 off in T1 (README).
+// Measured: q1 and q2 and Q_s hold the 5th figure for every period (q1: T1 = 4.0577624 at q1 = 40,
+// 4.0577628 at 60, 4.05776283 from 80 on, changes 1e-9 beyond); q3 for all but T_c0 (-8e-5 relative from
+// q3 = 40 to 60); Q from [30, 8, 6] to [40, 10, 8] moves T1, T2, T_c1, T_c2, T_c6 by 3.7e-5, 8.0e-5, 1.7e-5,
+// 2.0e-5, 7.9e-5 relative (1.5e-4, 1.2e-4, 7e-5, 8e-5, 1.2e-4 s: the 4th figure holds, the 5th not quite).
 // Not asserted: a falling change per step for q1, q2, q3 (the Trefftz errors are not monotone in q).
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -53,15 +53,40 @@ BeamBasis::BeamBasis(const Model& model)
   }
 }
 
-// (z - z0)^2 P_k(alpha) with alpha = (2z - zb - z0)/(zb - z0), and its derivatives.
-static void legendre_piece(int k, double z, double z0, double zb, double& v, double& d1, double& d2) {
-  const double s = z - z0, c = 2.0 / (zb - z0), a = (2 * z - zb - z0) / (zb - z0);
-  double p, dp, ddp;
-  legendre(k, a, p, dp, ddp);
+// (z - z0)^2 P(alpha) with alpha = (2z - zb - z0)/(zb - z0), and its derivatives, from P, P', P'' at alpha.
+static void legendre_piece_from(double p, double dp, double ddp, double z, double z0, double zb, double& v,
+                                double& d1, double& d2) {
+  const double s = z - z0, c = 2.0 / (zb - z0);
   v = s * s * p;
   d1 = 2 * s * p + s * s * dp * c;
   d2 = 2 * p + 4 * s * dp * c + s * s * ddp * c * c;
 }
+
+// (z - z0)^2 P_k(alpha) and its derivatives.
+static void legendre_piece(int k, double z, double z0, double zb, double& v, double& d1, double& d2) {
+  double p, dp, ddp;
+  legendre(k, (2 * z - zb - z0) / (zb - z0), p, dp, ddp);
+  legendre_piece_from(p, dp, ddp, z, z0, zb, v, d1, d2);
+}
+
+namespace {
+// The recurrence of legendre() advanced one degree at a time, for the consecutive degrees of one set: the
+// same operations in the same order, so the values are bitwise those of legendre(k) (O(n) per point for a
+// whole set instead of O(n^2)).
+struct LegendreRun {
+  double a = 0, p0 = 0, d0 = 0, dd0 = 0, p1 = 1, d1 = 0, dd1 = 0;  // P_{k-1}, P_k and derivatives
+  int k = 0;
+  void start(double alpha) { *this = LegendreRun{alpha, 0, 0, 0, 1, 0, 0, 0}; }
+  void advance() {
+    const int n = ++k;
+    const double p2 = n == 1 ? a : ((2 * n - 1) * a * p1 - (n - 1) * p0) / n;
+    const double d2 = n == 1 ? 1 : a * d1 + n * p1;
+    const double dd2 = n == 1 ? 0 : a * dd1 + (n + 1) * d1;
+    p0 = p1, d0 = d1, dd0 = dd1;
+    p1 = p2, d1 = d2, dd1 = dd2;
+  }
+};
+}  // namespace
 
 void BeamBasis::raw(const Function& f, double z, double& v, double& d1, double& d2) const {
   switch (f.kind) {
@@ -105,28 +130,48 @@ void BeamBasis::evaluate(int i, double z, double& v, double& d1, double& d2) con
   v *= f.scale, d1 *= f.scale, d2 *= f.scale;
 }
 
+void BeamBasis::evaluate_all(double z, double* v, double* d1, double* d2) const {
+  LegendreRun run;
+  Kind run_kind = Kind::Constant;
+  int run_degree = -1;
+  for (int i = 0; i < size(); ++i) {
+    const auto& f = functions_[static_cast<std::size_t>(i)];
+    const bool legendre_part = (f.kind == Kind::Set59 && z > l2_) ||
+                               (f.kind == Kind::Set60 && z > h1_ && z < l2_) ||
+                               (f.kind == Kind::Set61 && z > 0.0 && z < h1_);
+    if (!legendre_part) {
+      raw(f, z, v[i], d1[i], d2[i]);
+    } else {
+      const double z0 = f.kind == Kind::Set59 ? l2_ : (f.kind == Kind::Set60 ? h1_ : 0.0);
+      const double zb = f.kind == Kind::Set59 ? L_ : (f.kind == Kind::Set60 ? l2_ : h1_);
+      if (f.kind != run_kind || f.degree < run_degree) {
+        run.start((2 * z - zb - z0) / (zb - z0));
+        run_kind = f.kind;
+      }
+      while (run.k < f.degree) run.advance();
+      run_degree = f.degree;
+      legendre_piece_from(run.p1, run.d1, run.dd1, z, z0, zb, v[i], d1[i], d2[i]);
+    }
+    v[i] *= f.scale, d1[i] *= f.scale, d2[i] *= f.scale;
+  }
+}
+
 void BeamBasis::evaluate_all(double z, Eigen::VectorXd& v, Eigen::VectorXd& d1, Eigen::VectorXd& d2) const {
   const int q = size();
   v.resize(q), d1.resize(q), d2.resize(q);
-  for (int i = 0; i < q; ++i) evaluate(i, z, v[i], d1[i], d2[i]);
+  evaluate_all(z, v.data(), d1.data(), d2.data());
 }
 
 double BeamBasis::deflection(const Eigen::VectorXd& b, double z) const {
-  double s = 0, v, d1, d2;
-  for (int i = 0; i < size(); ++i) {
-    evaluate(i, z, v, d1, d2);
-    s += b[i] * v;
-  }
-  return s;
+  thread_local Eigen::VectorXd v, d1, d2;
+  evaluate_all(z, v, d1, d2);
+  return b.dot(v);
 }
 
 double BeamBasis::slope(const Eigen::VectorXd& b, double z) const {
-  double s = 0, v, d1, d2;
-  for (int i = 0; i < size(); ++i) {
-    evaluate(i, z, v, d1, d2);
-    s += b[i] * d1;
-  }
-  return s;
+  thread_local Eigen::VectorXd v, d1, d2;
+  evaluate_all(z, v, d1, d2);
+  return b.dot(d1);
 }
 
 std::string BeamBasis::label(int i) const {

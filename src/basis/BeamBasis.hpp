@@ -33,6 +33,8 @@ class BeamBasis {
   void evaluate(int i, double z, double& v, double& d1, double& d2) const;
   /// All Q values (and first, second derivatives) at z.
   void evaluate_all(double z, Eigen::VectorXd& v, Eigen::VectorXd& d1, Eigen::VectorXd& d2) const;
+  /// The same into arrays of size Q (one Legendre recurrence per set: O(Q) per point).
+  void evaluate_all(double z, double* v, double* d1, double* d2) const;
   /// W(z) = sum b_k xi_k(z).
   double deflection(const Eigen::VectorXd& b, double z) const;
   double slope(const Eigen::VectorXd& b, double z) const;

@@ -1,6 +1,9 @@
 // monotower command line: eigen (and, as the stages land, hydro, sweep, simulate, verify).
 // Exit codes: 0 success, 1 a failed check, 2 bad input, 3 a numerical failure.
 #include <H5Cpp.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -10,6 +13,13 @@
 
 int main(int argc, char** argv) {
   using namespace monotower;
+#ifdef __GLIBC__
+  // The Trefftz solves allocate and free matrices of 0.1-10 MB at every omega; glibc would map and unmap
+  // each of them (page faults: 40 % of an eigen run, tools/bench_eigen.sh). Keep freed memory instead.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
+#endif
   CLI::App app{"monotower: coupled dynamics of sea-based gravity monotowers (Faltinsen & Timokha 2016)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(MONOTOWER_VERSION));
