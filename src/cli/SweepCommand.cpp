@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
@@ -14,6 +15,7 @@
 #include "model/ModelFile.hpp"
 #include "output/EigenOutput.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/TextFile.hpp"
 
 namespace monotower {
 namespace {
@@ -52,10 +54,8 @@ int run_sweep(const SweepArgs& a) {
   // CSV: one row per value; T_k, T_sk, T_ck, T0, T_c0 columns.
   const auto& r0 = reports.front();
   const std::size_t nt = r0.structural.size(), ns = r0.sloshing_periods.size(), nc = r0.coupled.size();
-  std::string tmp = a.output + ".tmp";
   {
-    std::ofstream csv(tmp);
-    if (!csv) throw InputError("-o", "output", a.output, "cannot be written");
+    std::ostringstream csv;
     csv << a.param;
     for (std::size_t k = 0; k < nt; ++k) csv << ",T" << k + 1;
     for (std::size_t k = 0; k < ns; ++k) csv << ",Ts" << k + 1;
@@ -70,8 +70,8 @@ int run_sweep(const SweepArgs& a) {
         csv << fmt::format(",{:.10g},{}", r.coupled[k].period, r.coupled[k].kind);
       csv << fmt::format(",{:.10g},{:.10g}\n", r.heave_dry_period, r.heave_period);
     }
+    write_text_atomically(a.output, csv.str(), "-o");
   }
-  std::rename(tmp.c_str(), a.output.c_str());
   std::string h5 = a.output;
   if (h5.size() > 4 && h5.substr(h5.size() - 4) == ".csv") h5 = h5.substr(0, h5.size() - 4);
   h5 += ".h5";

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "hydro/HeaveHydro.hpp"
 #include "model/InputError.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/TextFile.hpp"
 
 namespace monotower {
 
@@ -172,10 +174,8 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
 }
 
 void write_simulation_csv(const std::string& path, const SimulationRecord& r) {
-  const std::string tmp = path + ".tmp";
   {
-    std::ofstream o(tmp);
-    if (!o) throw InputError("--csv", "output", path, "cannot be written");
+    std::ostringstream o;
     o << "time_s,tip_displacement_m,tip_rotation_rad,tip_acceleration_m_s2,base_displacement_m,base_rotation_"
          "rad,"
          "wall_elevation_m,heave_m,kinetic_J,potential_J,radiated_J\n";
@@ -184,8 +184,8 @@ void write_simulation_csv(const std::string& path, const SimulationRecord& r) {
                        r.time[i], r.tip[i], r.tip_rotation[i], r.tip_acceleration[i], r.base[i],
                        r.base_rotation[i], r.wall[i], r.heave[i], r.kinetic[i], r.potential[i],
                        r.radiated[i]);
+    write_text_atomically(path, o.str(), "--csv");
   }
-  std::rename(tmp.c_str(), path.c_str());
 }
 
 }  // namespace monotower
