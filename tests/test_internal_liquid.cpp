@@ -14,6 +14,7 @@
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/InternalLiquid.hpp"
 #include "hydro/InternalTrefftz.hpp"
+#include "hydro/ScaledBessel.hpp"
 #include "model/ModelFile.hpp"
 #include "sloshing/SloshingModes.hpp"
 
@@ -175,16 +176,20 @@ const char* kTaper =
 
 }  // namespace
 
-TEST_CASE("bessel_i_scaled matches std::cyl_bessel_i and Hankel's series across the switch", "[internal]") {
-  // Reference: e^-x I_nu(x) from std::cyl_bessel_i (x <= 600 fits a double) at the switch x = 500 of the
-  // implementation; tolerance 1e-13 relative (both sides accurate to a few ulp).
-  for (int nu = 0; nu <= 2; ++nu) {
-    for (double x : {1e-6, 0.3, 7.0, 80.0, 499.999, 500.0, 550.0, 650.0}) {
-      const double ref = x < 700 ? std::cyl_bessel_i(static_cast<double>(nu), x) * std::exp(-x) : 0.0;
-      if (x < 700) CHECK(bessel_i_scaled(nu, x) == Approx(ref).epsilon(1e-13));
-    }
+TEST_CASE("scaled modified Bessel functions match std::cyl_bessel_i/k across every switch", "[internal]") {
+  // Reference: std::cyl_bessel_i / std::cyl_bessel_k (libstdc++'s own series and asymptotics) times e^-x or
+  // e^x, where they fit a double (x < 700). The implementation switches at x = 2 (series, recurrence for
+  // I_2) and x = 32 (Chebyshev tables, Hankel). Tolerance 1e-13 relative (both sides a few ulp).
+  for (double x : {1e-6, 0.3, 1.999, 2.0, 2.001, 7.0, 15.9, 31.999, 32.0, 32.001, 80.0, 499.0, 650.0}) {
+    INFO("x = " << x);
+    for (int nu = 0; nu <= 2; ++nu)
+      CHECK(bessel_i_scaled(nu, x) == Approx(std::cyl_bessel_i(double(nu), x) * std::exp(-x)).epsilon(1e-13));
+    double k0e, k1e;
+    monotower::waves::bessel_k01_scaled(x, k0e, k1e);
+    CHECK(k0e == Approx(std::cyl_bessel_k(0.0, x) * std::exp(x)).epsilon(1e-13));
+    CHECK(k1e == Approx(std::cyl_bessel_k(1.0, x) * std::exp(x)).epsilon(1e-13));
   }
-  // Large x: e^-x I_nu(x) sqrt(2 pi x) -> 1 - (4nu^2 - 1)/(8x); at x = 1e8 to 1e-12.
+  // Large x: e^-x I_1(x) sqrt(2 pi x) -> 1 - 3/(8x) (A&S 9.7.1); at x = 1e8 to 1e-12.
   CHECK(bessel_i_scaled(1, 1e8) * std::sqrt(2 * kPi * 1e8) == Approx(1.0 - 3.0 / 8e8).epsilon(1e-12));
 }
 

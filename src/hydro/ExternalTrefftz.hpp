@@ -28,6 +28,7 @@
 #include "basis/BeamBasis.hpp"
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/ExternalWater.hpp"
+#include "hydro/ScaledBessel.hpp"
 #include "model/Model.hpp"
 
 namespace monotower {
@@ -82,11 +83,6 @@ double wave_number(double omega, double g, double d);
 /// K_j, j = 1..q, with -K_j tan(K_j d) = omega^2 / g, (j - 1/2) pi < K_j d <= j pi, eq. (36b).
 /// omega = 0 gives j pi / d; omega = +inf gives (j - 1/2) pi / d.
 std::vector<double> evanescent_wave_numbers(double omega, double g, double d, int q);
-/// e^x K_0(x), e^x K_1(x), x > 0: power series below 2, Steed's continued fraction (Temme) above;
-/// relative accuracy about 1e-15 (std::cyl_bessel_k underflows for x > ~700 and is 20x slower).
-void bessel_k01_scaled(double x, double& k0e, double& k1e);
-/// e^{-x} I_0(x), e^{-x} I_1(x), x >= 0: power series below 2, Chebyshev tables to 32, Hankel's series above.
-void bessel_i01_scaled(double x, double& i0e, double& i1e);
 /// N0 = \int_0^d Z_0^2 dz with Z_0 = cosh(Kz)/cosh(Kd).
 double propagating_norm(double K, double d);
 }  // namespace waves

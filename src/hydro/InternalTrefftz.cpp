@@ -82,6 +82,7 @@
 #include "basis/BeamBasis.hpp"
 #include "basis/Quadrature.hpp"
 #include "geometry/TowerGeometry.hpp"
+#include "hydro/ScaledBessel.hpp"
 #include "model/InputError.hpp"
 #include "sloshing/SloshingModes.hpp"
 
@@ -107,18 +108,14 @@ double rms_ratio(double num2, double den2) { return den2 > 0 ? std::sqrt(num2 / 
 
 double bessel_i_scaled(int nu, double x) {
   if (!(x >= 0)) throw NumericalError("bessel_i_scaled: negative or NaN argument " + std::to_string(x));
-  if (x < 500.0) return std::cyl_bessel_i(static_cast<double>(nu), x) * std::exp(-x);
-  // Hankel: e^-x I_nu(x) ~ (2 pi x)^-1/2 sum_k (-1)^k a_k(nu) / x^k, a_k = prod (4nu^2 - (2j-1)^2) / (k!
-  // 8^k).
-  const double mu = 4.0 * nu * nu;
-  double term = 1.0, sum = 1.0;
-  for (int k = 1; k <= 40; ++k) {
-    const double odd = 2.0 * k - 1.0;
-    term *= -(mu - odd * odd) / (k * 8.0 * x);
-    sum += term;
-    if (std::abs(term) < 1e-17 * std::abs(sum)) break;
-  }
-  return sum / std::sqrt(2 * kPi * x);
+  if (nu < 0 || nu > 2)
+    throw NumericalError("bessel_i_scaled: order " + std::to_string(nu) + " is not 0, 1 or 2");
+  if (nu == 2 && x < 2.0) return std::cyl_bessel_i(2.0, x) * std::exp(-x);
+  double i0e, i1e;
+  waves::bessel_i01_scaled(x, i0e, i1e);
+  if (nu == 0) return i0e;
+  if (nu == 1) return i1e;
+  return i0e - 2.0 * i1e / x;  // I_2 = I_0 - (2/x) I_1 (A&S 9.6.26); x >= 2 loses under 2 bits
 }
 
 StokesJoukowskiTrefftz::StokesJoukowskiTrefftz(const TowerGeometry& geometry, const BeamBasis& basis, int q1,

@@ -93,8 +93,8 @@ InternalLiquid internal_trefftz(const TowerGeometry& geometry, const BeamBasis& 
                                 const SloshingModes& modes, int q1, int quadrature_points,
                                 TrefftzDiagnostics* diagnostics = nullptr);
 
-/// e^{-x} I_nu(x) for nu = 0, 1, 2 and x >= 0 (std::cyl_bessel_i below x = 500, Hankel's asymptotic
-/// series above), relative accuracy about 1e-15.
+/// e^{-x} I_nu(x) for nu = 0, 1, 2 and x >= 0: orders 0 and 1 from waves::bessel_i01_scaled, order 2 by
+/// the recurrence (std::cyl_bessel_i below x = 2); relative accuracy about 1e-15 (2e-15 for nu = 2).
 double bessel_i_scaled(int nu, double x);
 
 }  // namespace monotower
