@@ -17,6 +17,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode ida)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Catch2 2.13 REQUIRED)
 
@@ -27,7 +28,7 @@ add_library(monotower_core STATIC ${MONOTOWER_SOURCES})
 target_include_directories(monotower_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(monotower_core PUBLIC MONOTOWER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(monotower_core PUBLIC Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus
-  SUNDIALS::cvode SUNDIALS::ida hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3)
+  SUNDIALS::cvode SUNDIALS::ida hdf5::hdf5_cpp hdf5::hdf5 PkgConfig::FFTW3 Threads::Threads)
 
 file(GLOB MONOTOWER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(monotower ${MONOTOWER_CLI_SOURCES})

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <map>
+#include <thread>
 
 #include "eigen/SymmetricDefinite.hpp"
 #include "hydro/HeaveHydro.hpp"
@@ -51,6 +54,33 @@ struct BlockKernel {
   KernelCheck check;
 };
 
+/// B(omega) (symmetrised) for every omega of `grid` not yet in `cache`, on up to two threads: the
+/// hydrodynamic solvers are const and keep no state between calls, so the frequencies are independent,
+/// and the ~200 solves of a kernel are most of a run's set-up time. An exception in a worker is rethrown.
+void fill_damping_cache(std::map<double, Eigen::MatrixXd>& cache, const std::vector<double>& grid,
+                        const std::function<Eigen::MatrixXd(double)>& damping) {
+  std::vector<double> todo;
+  for (double w : grid)
+    if (!cache.count(w)) todo.push_back(w);
+  std::vector<Eigen::MatrixXd> out(todo.size());
+  const unsigned workers = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  std::vector<std::exception_ptr> errors(workers);
+  auto work = [&](unsigned k) {
+    try {
+      for (std::size_t i = k; i < todo.size(); i += workers) out[i] = damping(todo[i]);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned k = 1; k < workers; ++k) threads.emplace_back(work, k);
+  work(0);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t i = 0; i < todo.size(); ++i) cache.emplace(todo[i], 0.5 * (out[i] + out[i].transpose()));
+}
+
 /// K_r of one block from B(omega) on a uniform grid omega_max * i / N. Automatic settings (scenario
 /// value 0): omega_max starts at 12 rad/s and doubles while r_omega >= 1e-3; t_trunc starts at 30 s
 /// and doubles while r_t >= 1e-3; the spacing is tied to the duration, d omega = pi / t_trunc (the
@@ -70,14 +100,10 @@ BlockKernel block_kernel(const std::string& name, const std::function<Eigen::Mat
                                              : static_cast<int>(std::ceil(wmax / (kPi / T) - 1e-9));
     BlockKernel b;
     std::vector<Eigen::MatrixXd> B;
-    auto at = [&](double w) -> const Eigen::MatrixXd& {
-      auto it = cache.find(w);
-      if (it == cache.end()) {
-        const Eigen::MatrixXd Bw = damping(w);
-        it = cache.emplace(w, 0.5 * (Bw + Bw.transpose())).first;
-      }
-      return it->second;
-    };
+    std::vector<double> grid;
+    for (int i = 1; i <= N; ++i) grid.push_back(wmax * i / N);
+    fill_damping_cache(cache, grid, damping);
+    auto at = [&](double w) -> const Eigen::MatrixXd& { return cache.at(w); };
     const Eigen::Index mb = at(wmax / N).rows();
     for (int i = 0; i <= N; ++i) {
       const double w = wmax * i / N;
