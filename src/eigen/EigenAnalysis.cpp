@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "eigen/ModeThreads.hpp"
 #include "eigen/SymmetricDefinite.hpp"
 #include "hydro/HydroFactory.hpp"
 #include "model/InputError.hpp"
@@ -98,14 +99,15 @@ std::vector<Mode> EigenAnalysis::structural_modes(int count) const {
   // own sigma^2 (eq. 57 is nonlinear in sigma^2 through the external added mass).
   const bool dependent = model_.has_sea() && external_->level() != "strip";
   EigenPairs first = solve_symmetric_definite(structure_.stiffness, mass_matrix(1.0));
-  for (int k = 0; k < count; ++k) {
+  modes.resize(static_cast<std::size_t>(std::max(count, 0)));
+  run_independent(count, [&](int k) {
     double lam = first.values[k];
     Eigen::VectorXd b = first.vectors.col(k);
     const int it = iterate_mode(
         k, dependent, options_, "structural (57)",
         [&](double w) { return solve_symmetric_definite(structure_.stiffness, mass_matrix(w)); }, lam, b);
-    modes.push_back(finish_mode(b, Eigen::VectorXd(), lam, it));
-  }
+    modes[static_cast<std::size_t>(k)] = finish_mode(b, Eigen::VectorXd(), lam, it);
+  });
   return modes;
 }
 
@@ -126,11 +128,12 @@ std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
     B.bottomRightCorner(qs, qs) = sloshing_.mass_diagonal().asDiagonal();
   };
   const bool dependent = model_.has_sea() && external_->level() != "strip";
-  Eigen::MatrixXd A, B;
-  assemble(1.0, A, B);
-  EigenPairs first = solve_symmetric_definite(A, B);
-  std::vector<Mode> modes;
-  for (int k = 0; k < count; ++k) {
+  Eigen::MatrixXd A0, B0;
+  assemble(1.0, A0, B0);
+  EigenPairs first = solve_symmetric_definite(A0, B0);
+  std::vector<Mode> modes(static_cast<std::size_t>(std::max(count, 0)));
+  run_independent(count, [&](int k) {
+    Eigen::MatrixXd A, B;  // each mode (thread) its own matrices
     double lam = first.values[k];
     Eigen::VectorXd x = first.vectors.col(k);
     const int it = iterate_mode(
@@ -151,8 +154,8 @@ std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
     m.sloshing_energy_share = total != 0 ? (el + 0.5 * ec) / total : 0;
     m.kind = m.sloshing_energy_share >= 0.9 ? "sloshing"
                                             : (m.sloshing_energy_share <= 0.1 ? "structural" : "mixed");
-    modes.push_back(m);
-  }
+    modes[static_cast<std::size_t>(k)] = m;
+  });
   return modes;
 }
 

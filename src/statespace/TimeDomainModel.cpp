@@ -4,12 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <functional>
 #include <limits>
 #include <map>
-#include <thread>
 
+#include "eigen/ModeThreads.hpp"
 #include "eigen/SymmetricDefinite.hpp"
 #include "hydro/HeaveHydro.hpp"
 #include "model/InputError.hpp"
@@ -54,30 +53,15 @@ struct BlockKernel {
   KernelCheck check;
 };
 
-/// B(omega) (symmetrised) for every omega of `grid` not yet in `cache`, on up to two threads: the
-/// hydrodynamic solvers are const and keep no state between calls, so the frequencies are independent,
-/// and the ~200 solves of a kernel are most of a run's set-up time. An exception in a worker is rethrown.
+/// B(omega) (symmetrised) for every omega of `grid` not yet in `cache`, on two threads (run_independent):
+/// the ~200 solves of a kernel are most of a run's set-up time.
 void fill_damping_cache(std::map<double, Eigen::MatrixXd>& cache, const std::vector<double>& grid,
                         const std::function<Eigen::MatrixXd(double)>& damping) {
   std::vector<double> todo;
   for (double w : grid)
     if (!cache.count(w)) todo.push_back(w);
   std::vector<Eigen::MatrixXd> out(todo.size());
-  const unsigned workers = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::exception_ptr> errors(workers);
-  auto work = [&](unsigned k) {
-    try {
-      for (std::size_t i = k; i < todo.size(); i += workers) out[i] = damping(todo[i]);
-    } catch (...) {
-      errors[k] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned k = 1; k < workers; ++k) threads.emplace_back(work, k);
-  work(0);
-  for (auto& t : threads) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  run_independent(static_cast<int>(todo.size()), [&](int i) { out[i] = damping(todo[i]); });
   for (std::size_t i = 0; i < todo.size(); ++i) cache.emplace(todo[i], 0.5 * (out[i] + out[i].transpose()));
 }
 
