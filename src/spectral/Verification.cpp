@@ -34,6 +34,16 @@ double uniform_step(const std::vector<double>& t) {
   return dt;
 }
 
+// A report row for direct mode d, before any estimate is attached.
+ModeCheck check_of(const DirectMode& d) {
+  ModeCheck m;
+  m.label = d.label;
+  m.kind = d.kind;
+  m.direct_period = d.period;
+  m.coupled_period = d.coupled;
+  return m;
+}
+
 /// Index of the direct mode nearest to f (Hz) in frequency.
 std::size_t nearest_direct(const std::vector<DirectMode>& direct, double f) {
   std::size_t best = 0;
@@ -127,11 +137,7 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
   for (const SpectralPeak& p : peaks) {  // by decreasing amplitude
     const std::size_t k = nearest_direct(direct, p.frequency);
     const DirectMode& d = direct[k];
-    ModeCheck m;
-    m.label = d.label;
-    m.kind = d.kind;
-    m.direct_period = d.period;
-    m.coupled_period = d.coupled;
+    ModeCheck m = check_of(d);
     m.found = true;
     m.amplitude = p.amplitude;
     m.fft_period = 1.0 / p.frequency;
@@ -166,11 +172,7 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
     if (seen) continue;
     const DirectMode& d =
         *std::find_if(direct.begin(), direct.end(), [&](const DirectMode& dm) { return dm.label == e; });
-    ModeCheck m;
-    m.label = d.label;
-    m.kind = d.kind;
-    m.direct_period = d.period;
-    m.coupled_period = d.coupled;
+    ModeCheck m = check_of(d);
     m.expected = true;
     m.note = "expected, but no spectral peak above " + show(o.peak_threshold) + " x the largest";
     r.modes.push_back(m);
