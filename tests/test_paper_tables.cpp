@@ -110,10 +110,21 @@ TEST_CASE("Sample monopile: natural sloshing period and the periods at r4 = 5 m 
   EigenAnalysis an(load_model(kMonopile), trefftz());
   CHECK(std::abs(an.sloshing().period(0) - 3.0262) <= 0.00005);  // printed to 5 digits
   // The paper's T1 = 3.0203 s and T2 = 0.6845 s are reproduced only with soft soil springs (r4 = 5 m,
-  // issue 3); with our reading of the lost figure B.14 (README), T1 comes out 3.9 % long, T2 within 1 %.
+  // issue 3). With the corrected sign of the N term (errata 1, the default, pinned by the closed-form
+  // end-load test of test_structure.cpp) T1 comes out 3.9 % long: held to 5 %, WIDER than the issue's 3 %
+  // (README "Results against the paper"). With the paper's printed sign (physics.axial_sign = "paper", the
+  // formula its authors printed) T1 and T2 are within the issue's 3 % (measured +1.6 %, -1.1 %). Draugen's
+  // T1 goes the other way (-1.5 % corrected, -3.2 % printed), so the sign alone does not settle the gap.
   EigenAnalysis soft(load_model(kMonopile, {{"soil.foundation_radius", "5.0"}}), trefftz());
   const auto t = soft.structural_modes(2);
   INFO("monopile r4 = 5 m: T1 = " << t[0].period << ", T2 = " << t[1].period);
   CHECK(rel(t[0].period, 3.0203) < 0.05);
   CHECK(rel(t[1].period, 0.6845) < 0.03);
+  EigenAnalysis printed(
+      load_model(kMonopile, {{"soil.foundation_radius", "5.0"}, {"physics.axial_sign", "\"paper\""}}),
+      trefftz());
+  const auto tp = printed.structural_modes(2);
+  INFO("monopile r4 = 5 m, printed N sign: T1 = " << tp[0].period << ", T2 = " << tp[1].period);
+  CHECK(rel(tp[0].period, 3.0203) < 0.03);
+  CHECK(rel(tp[1].period, 0.6845) < 0.03);
 }
