@@ -16,6 +16,8 @@ import h5py
 import matplotlib
 import numpy as np
 
+import figure_file  # tools/figure_file.py, beside this script
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -93,10 +95,7 @@ def main():
             ax.legend(fontsize=7, loc="upper left")
             ax.grid(True, lw=0.3)
     fig.suptitle(f"{name or a.file}: eigenmodes", fontsize=10)
-    fig.tight_layout()
-    out = a.output or (a.file[:-3] if a.file.endswith(".h5") else a.file) + "_modes.png"
-    fig.savefig(out)
-    print(out)
+    figure_file.save(fig, a.output, a.file, "_modes.png")
 
 
 if __name__ == "__main__":

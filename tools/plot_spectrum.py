@@ -18,6 +18,8 @@ import matplotlib
 import matplotlib.ticker
 import numpy as np
 
+import figure_file  # tools/figure_file.py, beside this script
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -116,10 +118,7 @@ def main():
                  "paired with it", fontsize=8)
     ax.grid(True, which="both", lw=0.3)
     ax.legend(loc="center right", fontsize=8)
-    fig.tight_layout()
-    out = a.output or (a.file[:-3] if a.file.endswith(".h5") else a.file) + "_spectrum.png"
-    fig.savefig(out)
-    print(out)
+    figure_file.save(fig, a.output, a.file, "_spectrum.png")
 
 
 if __name__ == "__main__":

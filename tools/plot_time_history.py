@@ -15,6 +15,8 @@ import h5py
 import matplotlib
 import numpy as np
 
+import figure_file  # tools/figure_file.py, beside this script
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -85,10 +87,7 @@ def main():
         panel(axes[1][0], t[span], wall[span], "wall elevation (theta = pi/2)", wall_units, "C2")
     axes[-1][0].set_xlabel("time t [s]")
     fig.suptitle(f"{name or a.file}: free response (radiation = {radiation})", fontsize=10)
-    fig.tight_layout()
-    out = a.output or (a.file[:-3] if a.file.endswith(".h5") else a.file) + "_time_history.png"
-    fig.savefig(out)
-    print(out)
+    figure_file.save(fig, a.output, a.file, "_time_history.png")
 
 
 if __name__ == "__main__":
