@@ -6,6 +6,8 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <Eigen/Dense>
 
 #include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
@@ -181,6 +183,55 @@ TEST_CASE("Regular waves: steady state equals the transfer function, away from a
     CHECK(f.units("/wave/elevation") == "m");
     CHECK(f.units("/wave/force/generalised") == "N");
   }
+}
+
+TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's tip transfer function",
+          "[waves][cli][trefftz]") {
+  // waves.excitation = "trefftz" drives the run with the Haskind X(omega) of the matched radiation solve,
+  // the X that `rao` uses with the exact A(omega), B(omega). No structural damping (rao has none), T = 10 s
+  // (away from Tc1 = 4.2 s): the steady state fitted here, y = A cos wt + B sin wt + C over the whole
+  // periods of the last third, must equal a * H_tip(omega) of `rao` within the tolerance of the strip
+  // test above (verify --waves: 0.5 %, 1 deg); what separates them is the state-space fit of A, B.
+  const double period = 10.0, a = 2.5, w = 2 * kPi / period;  // H = 5 m in draugen-regular-wave.toml
+  const fs::path p = scenario("regular-trefftz", "draugen-regular-wave.toml",
+                              {{"excitation = \"strip\"", "excitation = \"trefftz\""},
+                               {"structural_ratio = 0.01", "structural_ratio = 0.0"},
+                               {"duration = 800.0 ", "duration = 400.0 "}});
+  const cli_run::Run sim = cli_run::run("simulate", p);
+  INFO(sim.err);
+  REQUIRE(sim.code == 0);
+  Hdf5Reader f(output_of(p).string());
+  CHECK(f.attribute_string("/wave/elevation", "excitation") == "trefftz");
+  const auto t = f.read("/time"), y = f.read("/tip/displacement");
+  const double start = t.back() - period * std::floor(t.back() / 3 / period);
+  Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < start) continue;
+    const Eigen::Vector3d row(std::cos(w * t[i]), std::sin(w * t[i]), 1.0);
+    n += row * row.transpose();
+    rhs += row * y[i];
+  }
+  const Eigen::Vector3d c = n.ldlt().solve(rhs);
+  const std::complex<double> fitted(c(0) / a, c(1) / a);  // Re{z e^{-i w t}} = Re z cos + Im z sin
+  const fs::path csv = cli_run::work_dir("test_waves_files") / "rao-10s.csv";
+  const cli_run::Run rao = cli_run::run("rao", fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml",
+                                        {"--omega-from", std::to_string(w), "--omega-to", "1.0", "--count",
+                                         "1", "-o", csv.string()});
+  INFO(rao.err);
+  REQUIRE(rao.code == 0);
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  std::vector<double> v;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  REQUIRE(v.size() >= 4);
+  const std::complex<double> tip(v[2], v[3]);  // tip_re_m, tip_im_m
+  INFO("fitted " << fitted << " rao " << tip);
+  CHECK(std::abs(std::abs(fitted) / std::abs(tip) - 1) < 0.005);
+  CHECK(std::abs(std::arg(fitted / tip)) * 180 / kPi < 1.0);
 }
 
 TEST_CASE("Irregular waves: response std and Welch spectrum against |H|^2 S", "[waves][cli]") {

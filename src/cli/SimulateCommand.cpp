@@ -9,7 +9,6 @@
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
 #include "eigen/EigenAnalysis.hpp"
-#include "hydro/StripExcitation.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/SimulationOutput.hpp"
 #include "output/WaveOutput.hpp"
@@ -19,6 +18,7 @@
 #include "statespace/IntegratorChoice.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
+#include "waves/WaveExcitationTable.hpp"
 #include "waves/WaveHistory.hpp"
 
 namespace monotower {
@@ -67,9 +67,8 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
   std::shared_ptr<const waves::WaveHistory> wave_history;
   Eigen::MatrixXcd wave_excitation;
   if (sc.waves.kind != WaveKind::None) {
-    // X(omega) from the strip producer (waves.excitation = "strip") on the table grid of the components.
-    const ExcitationCoefficients x =
-        strip_excitation(an.geometry(), an.basis(), waves::excitation_table_grid(wave_plan));
+    // X(omega) from the producer of waves.excitation on the table grid of the components.
+    const ExcitationCoefficients x = waves::wave_excitation_table(wave_plan, an.geometry(), an.basis());
     wave_excitation = waves::excitation_at_components(wave_plan, x);
     wave_history = std::make_shared<const waves::WaveHistory>(waves::synthesise(wave_plan, x));
     add_wave_force(td, wave_history);

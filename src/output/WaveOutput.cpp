@@ -17,7 +17,7 @@ void write_wave_output(Hdf5File& f, const waves::WavePlan& plan, const WaveRunRe
                                                      : "elevation";
   f.write("/wave/elevation", r.elevation, "m", "wave elevation at the tower axis (incident wave, ramped)");
   f.attribute("/wave/elevation", "kind", std::string(kind));
-  f.attribute("/wave/elevation", "excitation", s.excitation);
+  f.attribute("/wave/elevation", "excitation", std::string(name_of(s.excitation, kWaveExcitationNames)));
   f.attribute("/wave/elevation", "ramp", s.ramp);
   f.attribute("/wave/elevation", "force_grid_dt", plan.dt);
   std::string notes;

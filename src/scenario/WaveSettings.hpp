@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/OptionNames.hpp"
+
 namespace monotower {
 
 class TomlReader;
@@ -12,11 +14,16 @@ class TomlReader;
 enum class WaveKind { None, Regular, Irregular, Elevation };
 enum class WaveSpectrumKind { Jonswap, PiersonMoskowitz, Table };
 enum class WaveSynthesis { Fft, Components };
+/// The producer of X(omega): strip MacCamy-Fuchs (hydro/StripExcitation) or the Trefftz radiation solution
+/// through the Haskind relation (hydro/TrefftzExcitation, the X that `rao` uses).
+enum class WaveExcitationKind { Strip, Trefftz };
+inline constexpr NameTable<WaveExcitationKind, 2> kWaveExcitationNames{
+    {{WaveExcitationKind::Strip, "strip"}, {WaveExcitationKind::Trefftz, "trefftz"}}};
 
 struct WaveSettings {
   WaveKind kind = WaveKind::None;
-  std::string excitation = "strip";  ///< producer of X(omega): "strip" (hydro/StripExcitation)
-  double ramp = 0.0;                 ///< s: half-cosine ramp of elevation and force over [0, ramp]
+  WaveExcitationKind excitation = WaveExcitationKind::Strip;  ///< producer of X(omega) (README, "Waves")
+  double ramp = 0.0;  ///< s: half-cosine ramp of elevation and force over [0, ramp]
   // regular: eta = H/2 cos(omega t - phase)
   double height = 0.0;  ///< H, m (crest to trough)
   double period = 0.0;  ///< T, s
