@@ -1,13 +1,13 @@
 // Waves in the time domain (issue 11): spectra against DNV-RP-C205 closed forms, the synthesis against an
 // independent direct sum and Parseval, a regular wave's steady state and an irregular run's spectrum against
 // the transfer function stored by simulate (verify --waves), the energy balance with waves, and bad input.
+#include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <Eigen/Dense>
 
 #include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
@@ -215,9 +215,9 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's tip transfe
   const Eigen::Vector3d c = n.ldlt().solve(rhs);
   const std::complex<double> fitted(c(0) / a, c(1) / a);  // Re{z e^{-i w t}} = Re z cos + Im z sin
   const fs::path csv = cli_run::work_dir("test_waves_files") / "rao-10s.csv";
-  const cli_run::Run rao = cli_run::run("rao", fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml",
-                                        {"--omega-from", std::to_string(w), "--omega-to", "1.0", "--count",
-                                         "1", "-o", csv.string()});
+  const cli_run::Run rao = cli_run::run(
+      "rao", fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml",
+      {"--omega-from", std::to_string(w), "--omega-to", "1.0", "--count", "1", "-o", csv.string()});
   INFO(rao.err);
   REQUIRE(rao.code == 0);
   std::ifstream in(csv);

@@ -1,7 +1,9 @@
-// `monotower rao MODEL --omega-from A --omega-to B --count N [-o FILE.h5|.csv] [--soil-dashpots]`: transfer
-// functions per metre of wave amplitude (response/FrequencyResponse.hpp): tip displacement and
-// acceleration, base shear and overturning moment (soil reactions, with their global-equilibrium check),
-// inner free-surface elevation at the shaft wall, heave, and the excitation X(omega).
+// `monotower rao MODEL --omega-from A --omega-to B --count N [-o FILE.h5|.csv] [--soil-dashpots]
+// [--sea-state SPEC [--duration D]]`: transfer functions per metre of wave amplitude
+// (response/FrequencyResponse.hpp): tip displacement and acceleration, base shear and overturning moment
+// (soil reactions, with their global-equilibrium check), inner free-surface elevation at the shaft wall,
+// heave, and the excitation X(omega); with a sea state, the response spectra and their short-term
+// statistics (response/ResponseStatistics.hpp).
 #include <fmt/core.h>
 
 #include <cmath>
@@ -16,6 +18,9 @@
 #include "output/Hdf5File.hpp"
 #include "output/TextFile.hpp"
 #include "response/FrequencyResponse.hpp"
+#include "response/ResponseStatistics.hpp"
+#include "scenario/SeaStateSpec.hpp"
+#include "waves/WaveSpectrum.hpp"
 
 namespace monotower {
 namespace {
@@ -27,7 +32,35 @@ struct RaoArgs {
   std::string output = "output/rao.h5";
   bool dashpots = false;
   std::vector<double> heights;
+  std::string sea_state;    // --sea-state SPEC (scenario/SeaStateSpec.hpp)
+  double duration = 10800;  // s, for the most probable maximum (default 3 h)
+  bool duration_set = false;
 };
+
+/// One response channel of the sea-state statistics.
+struct SeaStateChannel {
+  std::string name, units;  // units of the response (its spectrum: units^2 s/rad)
+  Eigen::VectorXcd H;
+  ResponseStatistics stats;
+};
+
+std::vector<SeaStateChannel> sea_state_channels(const FrequencyResponse& r,
+                                                const std::vector<double>& heights) {
+  std::vector<SeaStateChannel> c = {{"tip", "m", r.tip, {}},
+                                    {"tip_acceleration", "m/s^2", r.tip_acceleration, {}},
+                                    {"wall_elevation", "m", r.wall_elevation, {}},
+                                    {"heave", "m", r.heave, {}}};
+  if (r.base_loads) {
+    c.push_back({"base_shear", "N", r.base_shear, {}});
+    c.push_back({"overturning_moment", "N m", r.overturning_moment, {}});
+  }
+  for (std::size_t h = 0; h < heights.size(); ++h)
+    c.push_back({fmt::format("bending_moment_z{:g}", heights[h]),
+                 "N m",
+                 r.bending_moment.col(static_cast<int>(h)),
+                 {}});
+  return c;
+}
 
 bool ends_with(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
@@ -46,6 +79,15 @@ int run_rao(const RaoArgs& a) {
                      "need 0 < omega-from < omega-to (rad/s)");
   if (!ends_with(a.output, ".h5") && !ends_with(a.output, ".csv"))
     throw InputError(a.model.path, "-o", a.output, "must end in .h5 or .csv");
+  WaveSettings sea;
+  if (!a.sea_state.empty()) sea = parse_sea_state(a.sea_state, a.model.path);
+  if (!a.sea_state.empty() && a.count < 2)
+    throw InputError(a.model.path, "--count", std::to_string(a.count),
+                     "--sea-state needs at least 2 frequencies");
+  if (a.duration_set && a.sea_state.empty())
+    throw InputError(a.model.path, "--duration", fmt::format("{}", a.duration), "needs --sea-state");
+  if (!(a.duration > 0) || !std::isfinite(a.duration))
+    throw InputError(a.model.path, "--duration", fmt::format("{}", a.duration), "must be > 0 (s)");
   Model model = load_model(a.model.path, a.model.overrides());
   if (a.model.external != "trefftz")
     throw InputError(a.model.path, "--external", a.model.external,
@@ -69,12 +111,32 @@ int run_rao(const RaoArgs& a) {
     eq = std::max(eq, std::abs(r.overturning_moment(k) - r.overturning_moment_equilibrium(k)) /
                           std::max(std::abs(r.overturning_moment(k)), 1e-300));
   }
+  // Sea state: S(omega) on the rao grid, every channel's response spectrum and statistics.
+  std::vector<SeaStateChannel> channels;
+  Eigen::VectorXd S;
+  double captured = 0, wave_m0 = 0;
+  std::string sea_text;
+  if (!a.sea_state.empty()) {
+    const waves::WaveSpectrum spectrum(sea);
+    S.resize(a.count);
+    for (int k = 0; k < a.count; ++k) S(k) = spectrum.density(omega(k));
+    wave_m0 = spectrum.moment(0);
+    captured = spectral_moment(omega, S, 0) / wave_m0;
+    channels = sea_state_channels(r, a.heights);
+    for (auto& c : channels) c.stats = response_statistics(omega, c.H, S, a.duration);
+    sea_text = sea.spectrum == WaveSpectrumKind::Jonswap
+                   ? fmt::format("JONSWAP Hs = {:g} m, Tp = {:g} s, gamma = {:.4g}", sea.hs, sea.tp,
+                                 spectrum.gamma())
+                   : fmt::format("Pierson-Moskowitz Hs = {:g} m, Tp = {:g} s", sea.hs, sea.tp);
+  }
   if (ends_with(a.output, ".csv")) {
     std::string s =
         "omega_rad_s,period_s,tip_re_m,tip_im_m,tip_acc_re_m_s2,tip_acc_im_m_s2,base_shear_re_N,"
         "base_shear_im_N,moment_re_Nm,moment_im_Nm,wall_elevation_re_m,wall_elevation_im_m,heave_re_m,"
         "heave_im_m";
     for (double z : a.heights) s += fmt::format(",moment_z{0:g}_re_Nm,moment_z{0:g}_im_Nm", z);
+    if (!channels.empty()) s += ",wave_spectrum_m2s";
+    for (const auto& c : channels) s += ",S_" + c.name;
     s += "\n";
     for (int k = 0; k < a.count; ++k) {
       s += fmt::format(
@@ -86,9 +148,22 @@ int run_rao(const RaoArgs& a) {
           r.wall_elevation(k).imag(), r.heave(k).real(), r.heave(k).imag());
       for (int h = 0; h < r.bending_moment.cols(); ++h)
         s += fmt::format(",{:.10g},{:.10g}", r.bending_moment(k, h).real(), r.bending_moment(k, h).imag());
+      if (!channels.empty()) s += fmt::format(",{:.10g}", S(k));
+      for (const auto& c : channels) s += fmt::format(",{:.10g}", c.stats.spectrum(k));
       s += "\n";
     }
     write_text_atomically(a.output, s, "-o");
+    if (!channels.empty()) {
+      // The statistics beside the table: FILE.csv -> FILE.sea-state.csv.
+      std::string t = "# " + sea_text + fmt::format(", duration {:g} s\n", a.duration) +
+                      "channel,units,std,significant_4sqrt_m0,zero_crossing_period_s,cycles,"
+                      "most_probable_maximum\n";
+      for (const auto& c : channels)
+        t += fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", c.name, c.units, c.stats.sigma,
+                         c.stats.significant, c.stats.zero_crossing, c.stats.cycles,
+                         c.stats.most_probable_max);
+      write_text_atomically(a.output.substr(0, a.output.size() - 4) + ".sea-state.csv", t, "-o");
+    }
   } else {
     Hdf5File f(a.output);
     f.attribute("/", "model", model.source_text);
@@ -123,6 +198,25 @@ int run_rao(const RaoArgs& a) {
             "Re X_k(omega), count x Q (Haskind relation, generalised: basis weights in m)");
     f.write("/excitation/horizontal_imag", r.excitation.horizontal.imag(), "N/m", "Im X_k(omega)");
     f.write("/excitation/heave", re_im(r.excitation.heave), "N/m", "X_3(omega)");
+    if (!channels.empty()) {
+      f.write("/sea_state/wave_spectrum", std::vector<double>(S.data(), S.data() + S.size()), "m^2 s/rad",
+              "one-sided S(omega) on /rao/omega");
+      f.attribute("/sea_state/wave_spectrum", "sea_state", sea_text);
+      f.attribute("/sea_state/wave_spectrum", "duration_s", a.duration);
+      f.attribute("/sea_state/wave_spectrum", "share_on_grid", captured);
+      for (const auto& c : channels) {
+        const std::string g = "/sea_state/" + c.name;
+        const auto& st = c.stats;
+        f.write(g + "/spectrum",
+                std::vector<double>(st.spectrum.data(), st.spectrum.data() + st.spectrum.size()),
+                "(" + c.units + ")^2 s/rad", "response spectrum |H|^2 S(omega) on /rao/omega");
+        f.write(g + "/std", std::vector<double>{st.sigma}, c.units, "sqrt(m0)");
+        f.write(g + "/significant", std::vector<double>{st.significant}, c.units, "4 sqrt(m0)");
+        f.write(g + "/zero_crossing_period", std::vector<double>{st.zero_crossing}, "s", "2 pi sqrt(m0/m2)");
+        f.write(g + "/most_probable_maximum", std::vector<double>{st.most_probable_max}, c.units,
+                "sigma sqrt(2 ln N), N = duration / T_z (Rayleigh peaks)");
+      }
+    }
     f.commit();
   }
   std::cout << fmt::format("wrote {} ({} frequencies {:.4g}..{:.4g} rad/s, Q = {}, Q_s = {}); ", a.output,
@@ -131,6 +225,23 @@ int run_rao(const RaoArgs& a) {
     std::cout << fmt::format("base loads: soil reactions = global equilibrium to {:.2e}\n", eq);
   else
     std::cout << "rigid soil: no base loads from soil reactions\n";
+  if (!channels.empty()) {
+    std::cout << fmt::format(
+        "sea state {}, duration {:g} s: {:.4f} % of the wave variance m0 = {:.6g} m^2 lies on "
+        "the grid\n",
+        sea_text, a.duration, 100 * captured, wave_m0);
+    std::cout << fmt::format("  {:<24} {:>14} {:>14} {:>10} {:>14}  {}\n", "channel", "std", "4 sqrt(m0)",
+                             "Tz (s)", "MPM", "units");
+    for (const auto& c : channels)
+      std::cout << fmt::format("  {:<24} {:>14.6g} {:>14.6g} {:>10.4f} {:>14.6g}  {}\n", c.name,
+                               c.stats.sigma, c.stats.significant, c.stats.zero_crossing,
+                               c.stats.most_probable_max, c.units);
+    if (captured < 0.99)
+      std::cerr << fmt::format(
+          "warning: only {:.2f} % of the wave variance lies on the rao grid {:g}..{:g} "
+          "rad/s: widen --omega-from/--omega-to\n",
+          100 * captured, a.from, a.to);
+  }
   return 0;
 }
 
@@ -146,6 +257,12 @@ void register_rao(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_option("-o,--output", args->output, "output file, .h5 or .csv");
   cmd->add_option("--height", args->heights, "bending moment E I W''(z) at this height, m (repeatable)");
   cmd->add_flag("--soil-dashpots", args->dashpots, "include the foundation dashpots (SoilSprings.hpp)");
+  cmd->add_option("--sea-state", args->sea_state,
+                  "response spectra and statistics in a sea: jonswap:hs=H,tp=T[,gamma=G] | "
+                  "pierson-moskowitz:hs=H,tp=T");
+  cmd->add_option("--duration", args->duration,
+                  "s, duration for the most probable maximum with --sea-state (default 10800)")
+      ->each([args](const std::string&) { args->duration_set = true; });
   runners.push_back({cmd, [args] { return run_rao(*args); }});
 }
 

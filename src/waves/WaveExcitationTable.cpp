@@ -12,8 +12,8 @@ ExcitationCoefficients wave_excitation_table(const WavePlan& plan, const TowerGe
   const Eigen::VectorXd grid = excitation_table_grid(plan);
   if (plan.settings.excitation == WaveExcitationKind::Trefftz) {
     const Model& m = geometry.model();
-    return trefftz_excitation(geometry, basis, TrefftzOptions::from_model(m), HeaveOptions::from_model(m), grid,
-                              ExcitationMethod::Haskind);
+    return trefftz_excitation(geometry, basis, TrefftzOptions::from_model(m), HeaveOptions::from_model(m),
+                              grid, ExcitationMethod::Haskind);
   }
   return strip_excitation(geometry, basis, grid);
 }
