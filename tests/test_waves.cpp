@@ -185,35 +185,44 @@ TEST_CASE("Regular waves: steady state equals the transfer function, away from a
   }
 }
 
-TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's tip transfer function",
-          "[waves][cli][trefftz]") {
+TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer functions",
+          "[waves][cli][trefftz][loads]") {
   // waves.excitation = "trefftz" drives the run with the Haskind X(omega) of the matched radiation solve,
   // the X that `rao` uses with the exact A(omega), B(omega). No structural damping (rao has none), T = 10 s
-  // (away from Tc1 = 4.2 s): the steady state fitted here, y = A cos wt + B sin wt + C over the whole
-  // periods of the last third, must equal a * H_tip(omega) of `rao` within the tolerance of the strip
-  // test above (verify --waves: 0.5 %, 1 deg); what separates them is the state-space fit of A, B.
+  // (away from Tc1 = 4.2 s), modes down to 0.05 s (15 retained: the base loads of a truncated modal
+  // model converge with the cut-off, README "Section loads in the time domain"). The steady state fitted
+  // here, y = A cos wt + B sin wt + C over the whole periods of the last third, of the tip displacement
+  // and of /loads/base_shear and /loads/overturning_moment must equal a * H(omega) of `rao` within the
+  // tolerance of the strip test above (verify --waves: 0.5 %, 1 deg); what separates them is the
+  // state-space fit of A, B and the modal truncation.
   const double period = 10.0, a = 2.5, w = 2 * kPi / period;  // H = 5 m in draugen-regular-wave.toml
   const fs::path p = scenario("regular-trefftz", "draugen-regular-wave.toml",
                               {{"excitation = \"strip\"", "excitation = \"trefftz\""},
                                {"structural_ratio = 0.01", "structural_ratio = 0.0"},
-                               {"duration = 800.0 ", "duration = 400.0 "}});
+                               {"mode_cutoff_period = 0.2", "mode_cutoff_period = 0.05"},
+                               {"duration = 800.0 ", "duration = 300.0 "}});
   const cli_run::Run sim = cli_run::run("simulate", p);
   INFO(sim.err);
   REQUIRE(sim.code == 0);
   Hdf5Reader f(output_of(p).string());
   CHECK(f.attribute_string("/wave/elevation", "excitation") == "trefftz");
-  const auto t = f.read("/time"), y = f.read("/tip/displacement");
+  CHECK(f.units("/loads/base_shear") == "N");
+  CHECK(f.units("/loads/overturning_moment") == "N m");
+  const auto t = f.read("/time");
   const double start = t.back() - period * std::floor(t.back() / 3 / period);
-  Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < start) continue;
-    const Eigen::Vector3d row(std::cos(w * t[i]), std::sin(w * t[i]), 1.0);
-    n += row * row.transpose();
-    rhs += row * y[i];
-  }
-  const Eigen::Vector3d c = n.ldlt().solve(rhs);
-  const std::complex<double> fitted(c(0) / a, c(1) / a);  // Re{z e^{-i w t}} = Re z cos + Im z sin
+  auto fitted = [&](const std::string& dataset) {
+    const auto y = f.read(dataset);
+    Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < start) continue;
+      const Eigen::Vector3d row(std::cos(w * t[i]), std::sin(w * t[i]), 1.0);
+      n += row * row.transpose();
+      rhs += row * y[i];
+    }
+    const Eigen::Vector3d c = n.ldlt().solve(rhs);
+    return std::complex<double>(c(0) / a, c(1) / a);  // Re{z e^{-i w t}} = Re z cos + Im z sin
+  };
   const fs::path csv = cli_run::work_dir("test_waves_files") / "rao-10s.csv";
   const cli_run::Run rao = cli_run::run(
       "rao", fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml",
@@ -227,11 +236,21 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's tip transfe
   std::vector<double> v;
   std::stringstream ss(line);
   for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-  REQUIRE(v.size() >= 4);
-  const std::complex<double> tip(v[2], v[3]);  // tip_re_m, tip_im_m
-  INFO("fitted " << fitted << " rao " << tip);
-  CHECK(std::abs(std::abs(fitted) / std::abs(tip) - 1) < 0.005);
-  CHECK(std::abs(std::arg(fitted / tip)) * 180 / kPi < 1.0);
+  REQUIRE(v.size() >= 10);
+  // CSV columns: tip 2-3, base shear 6-7, overturning moment 8-9 (Re, Im).
+  for (const auto& [dataset, column] : std::vector<std::pair<std::string, std::size_t>>{
+           {"/tip/displacement", 2}, {"/loads/base_shear", 6}, {"/loads/overturning_moment", 8}}) {
+    const std::complex<double> sim_h = fitted(dataset), rao_h(v[column], v[column + 1]);
+    INFO(dataset << ": fitted " << sim_h << " rao " << rao_h);
+    CHECK(std::abs(std::abs(sim_h) / std::abs(rao_h) - 1) < 0.005);
+    CHECK(std::abs(std::arg(sim_h / rao_h)) * 180 / kPi < 1.0);
+  }
+  // verify --waves checks the same loads against the integrated system's transfer function.
+  const cli_run::Run check = cli_run::run("verify --waves", output_of(p));
+  INFO(check.out);
+  CHECK(check.code == 0);
+  CHECK(check.out.find("base_shear") != std::string::npos);
+  CHECK(check.out.find("overturning_moment") != std::string::npos);
 }
 
 TEST_CASE("Irregular waves: response std and Welch spectrum against |H|^2 S", "[waves][cli]") {

@@ -10,11 +10,13 @@
 #include "core/Errors.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/LoadsOutput.hpp"
 #include "output/SimulationOutput.hpp"
 #include "output/WaveOutput.hpp"
 #include "scenario/Scenario.hpp"
 #include "scenario/ScenarioLimits.hpp"
 #include "spectral/VerificationFile.hpp"
+#include "statespace/BaseLoads.hpp"
 #include "statespace/IntegratorChoice.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
@@ -89,13 +91,19 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
   IntegrationResult res = integrate(td.system, td.q0, td.v0, set, on_sample);
   if (progress) std::cerr << "\n";
   SimulationRecord rec = record_samples(td, res);
-  std::function<void(Hdf5File&)> extra;
+  // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
+  const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
+  const BaseLoadRecord base_loads = record_base_loads(base_rows, res);
+  std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) { write_base_loads(f, base_rows, base_loads); };
   if (wave_history) {
     std::vector<Eigen::VectorXd> velocity;
     for (const auto& smp : res.samples) velocity.push_back(smp.qd);
     auto wave_record = std::make_shared<WaveRunRecord>(
-        record_waves(td, wave_plan, *wave_history, wave_excitation, rec.time, velocity));
-    extra = [&wave_plan, wave_record](Hdf5File& f) { write_wave_output(f, wave_plan, *wave_record); };
+        record_waves(td, wave_plan, *wave_history, wave_excitation, rec.time, velocity, base_rows));
+    extra = [&, wave_record](Hdf5File& f) {
+      write_base_loads(f, base_rows, base_loads);
+      write_wave_output(f, wave_plan, *wave_record);
+    };
   }
   {
     // HDF5 (Debian's serial build) is not thread-safe: campaign threads write one file at a time.

@@ -43,7 +43,10 @@ void write_wave_output(Hdf5File& f, const waves::WavePlan& plan, const WaveRunRe
   f.write("/wave/force/heave",
           std::vector<double>(r.force.col(r.force.cols() - 1).data(),
                               r.force.col(r.force.cols() - 1).data() + r.force.rows()),
-          "N", "vertical wave excitation force (Froude-Krylov on the horizontal areas)");
+          "N",
+          s.excitation == WaveExcitationKind::Strip
+              ? "vertical wave excitation force (Froude-Krylov on the horizontal areas)"
+              : "vertical wave excitation force (Haskind relation of the heave radiation solve)");
   f.write("/wave/work", r.work, "J", "work done by the wave force on the integrated system");
   f.write("/wave/components/omega", std::vector<double>(r.omega.data(), r.omega.data() + r.omega.size()),
           "rad/s", "component frequencies");

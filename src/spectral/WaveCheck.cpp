@@ -190,6 +190,11 @@ WaveCheckReport check_waves(const std::string& path) {
   const std::vector<cd> hh = complex_rows(f, "/wave/transfer_function/heave_displacement");
   if (std::any_of(hh.begin(), hh.end(), [](cd v) { return std::abs(v) > 0; }))
     channels.push_back({"heave_displacement", "/heave/displacement"});
+  // The base loads from the soil reactions (/loads, elastic soil) against their transfer functions.
+  if (f.exists("/loads/base_shear") && f.exists("/wave/transfer_function/base_shear")) {
+    channels.push_back({"base_shear", "/loads/base_shear"});
+    channels.push_back({"overturning_moment", "/loads/overturning_moment"});
+  }
   for (const auto& [name, dataset] : channels) {
     const std::vector<double> y = f.read(dataset);
     const std::vector<cd> h = complex_rows(f, "/wave/transfer_function/" + name);

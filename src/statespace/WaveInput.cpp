@@ -56,7 +56,8 @@ Eigen::MatrixXcd wave_transfer(const TimeDomainModel& td, const Eigen::VectorXd&
 
 WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
                            const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity) {
+                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity,
+                           const BaseLoadRows& base) {
   WaveRunRecord r;
   const Eigen::Index rows = history.force.rows(), ns = static_cast<Eigen::Index>(time.size());
   const Eigen::MatrixXd fw = wave_input_matrix(td);
@@ -94,6 +95,19 @@ WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& pla
   acc.description = "tower-top acceleration per metre of wave amplitude (-omega^2 x displacement)";
   acc.value = -(w2.cast<std::complex<double>>().array() * acc.value.array()).matrix();
   r.transfer.push_back(acc);
+  if (base.available) {
+    WaveTransferChannel shear{
+        "base_shear", "N/m", "base shear from the soil reactions per metre of wave amplitude", {}};
+    WaveTransferChannel moment{
+        "overturning_moment",
+        "N m/m",
+        "overturning moment about the seabed point O from the soil reactions per metre "
+        "of wave amplitude",
+        {}};
+    base_load_transfer(base, plan.omega, q, shear.value, moment.value);
+    r.transfer.push_back(shear);
+    r.transfer.push_back(moment);
+  }
   return r;
 }
 

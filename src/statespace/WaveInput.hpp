@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "statespace/BaseLoads.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "waves/WaveHistory.hpp"
 
@@ -50,9 +51,11 @@ struct WaveRunRecord {
   std::vector<WaveTransferChannel> transfer;
 };
 
-/// Everything of WaveRunRecord from the run's samples (time, q') and the wave input.
+/// Everything of WaveRunRecord from the run's samples (time, q') and the wave input; with base-load rows
+/// (elastic soil) also the base_shear and overturning_moment transfer functions.
 WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
                            const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity);
+                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity,
+                           const BaseLoadRows& base = {});
 
 }  // namespace monotower

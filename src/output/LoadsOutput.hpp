@@ -1,0 +1,11 @@
+#pragma once
+// Output stage: /loads of a time-domain run (statespace/BaseLoads.hpp computes them; this only writes).
+#include "output/Hdf5File.hpp"
+#include "statespace/BaseLoads.hpp"
+
+namespace monotower {
+
+/// /loads/base_shear (N) and /loads/overturning_moment (N m) at the samples; nothing on rigid soil.
+void write_base_loads(Hdf5File& file, const BaseLoadRows& rows, const BaseLoadRecord& record);
+
+}  // namespace monotower

@@ -1,0 +1,45 @@
+// Base shear and overturning moment of a time-domain run; see BaseLoads.hpp.
+#include "statespace/BaseLoads.hpp"
+
+namespace monotower {
+
+BaseLoadRows base_load_rows(const TimeDomainModel& td, const SoilSprings& soil) {
+  BaseLoadRows r;
+  if (soil.rigid || td.base_displacement.size() == 0) return r;
+  r.available = true;
+  r.shear_q = soil.horizontal * td.base_displacement;  // eq. (3): k2 W(0)
+  r.moment_q = soil.rocking * td.base_rotation;        // k4 W'(0)
+  r.shear_v = td.dashpots[0] * td.base_displacement;   // c_x dW(0)/dt
+  r.moment_v = td.dashpots[1] * td.base_rotation;      // c_r dW'(0)/dt
+  r.note =
+      "soil reactions k2 W(0) + c_x W'(0)_t and k4 W'(0) + c_r W'(0)_t (constant dashpots of "
+      "[damping] soil_dashpots, if any)";
+  if (td.foundation && td.foundation->P.rows() > 0)
+    r.note += "; the internal-mass memory force of soil_model = \"veletsos-verbic\" is not included";
+  return r;
+}
+
+BaseLoadRecord record_base_loads(const BaseLoadRows& rows, const IntegrationResult& result) {
+  BaseLoadRecord out;
+  if (!rows.available) return out;
+  for (const auto& s : result.samples) {
+    out.shear.push_back(rows.shear_q.dot(s.q) + rows.shear_v.dot(s.qd));
+    out.moment.push_back(rows.moment_q.dot(s.q) + rows.moment_v.dot(s.qd));
+  }
+  return out;
+}
+
+void base_load_transfer(const BaseLoadRows& rows, const Eigen::VectorXd& omega, const Eigen::MatrixXcd& q,
+                        Eigen::VectorXcd& shear, Eigen::VectorXcd& moment) {
+  using cd = std::complex<double>;
+  shear = Eigen::VectorXcd::Zero(omega.size());
+  moment = Eigen::VectorXcd::Zero(omega.size());
+  if (!rows.available) return;
+  for (Eigen::Index j = 0; j < omega.size(); ++j) {
+    const cd iw(0.0, omega(j));  // d/dt -> -i omega
+    shear(j) = (rows.shear_q.cast<cd>() - iw * rows.shear_v.cast<cd>()) * q.col(j);
+    moment(j) = (rows.moment_q.cast<cd>() - iw * rows.moment_v.cast<cd>()) * q.col(j);
+  }
+}
+
+}  // namespace monotower
