@@ -287,6 +287,17 @@ TEST_CASE("Wave bad input: exit 2 and one line; breaking waves warn", "[waves][i
       {"waves.gamma", "[1, 7]"});
   bad("no-water", "draugen-regular-wave.toml", {{"radiation = \"state-space\"", "radiation = \"none\""}},
       {"simulation.radiation", "none", "waves"});
+  bad("tp-zero", "draugen-jonswap.toml", {{"tp = 14.0 ", "tp = 0.0 "}}, {"waves.tp", "> 0"});
+  bad("excitation-unknown", "draugen-regular-wave.toml",
+      {{"excitation = \"strip\"", "excitation = \"panel\""}},
+      {"waves.excitation", "\"panel\"", "\"strip\", \"trefftz\""});
+  // The Trefftz producer has the same frequency table as the strip one (0.52 .. 314 s).
+  bad("period-range-trefftz", "draugen-regular-wave.toml",
+      {{"period = 10.0 ", "period = 0.3 "}, {"excitation = \"strip\"", "excitation = \"trefftz\""}},
+      {"waves.period", "0.3", "outside the excitation table"});
+  bad("no-sea", "draugen-regular-wave.toml",
+      {{"[waves]", "[model_overrides]\n\"environment.sea_depth\" = 0.0\n\n[waves]"}},
+      {"waves.kind", "no sea", "waves need water"});
   // Elevation records: the message names the data file, the row and the rule.
   const fs::path dir = cli_run::work_dir("test_waves_files");
   auto record = [&](const std::string& name, const std::string& csv,
@@ -333,4 +344,17 @@ TEST_CASE("Wave bad input: exit 2 and one line; breaking waves warn", "[waves][i
   CHECK(r.code == 0);
   CHECK(r.err.find("warning:") != std::string::npos);
   CHECK(r.err.find("breaking limit") != std::string::npos);
+  // An irregular sea: Hs against lambda(Tp) (Hs = 20 m, Tp = 8 s: H / lambda = 0.20 > 0.142); frozen
+  // radiation keeps the run short.
+  const fs::path steep_sea = scenario("breaking-sea", "draugen-jonswap.toml",
+                                      {{"hs = 12.0 ", "hs = 20.0 "},
+                                       {"tp = 14.0 ", "tp = 8.0 "},
+                                       {"duration = 10800.0 ", "duration = 2.0 "},
+                                       {"radiation = \"state-space\"", "radiation = \"frozen\""}});
+  const cli_run::Run rs = cli_run::run("simulate", steep_sea);
+  INFO(rs.err);
+  CHECK(rs.code == 0);
+  CHECK(rs.err.find("warning:") != std::string::npos);
+  CHECK(rs.err.find("waves.hs") != std::string::npos);
+  CHECK(rs.err.find("breaking limit") != std::string::npos);
 }
