@@ -156,11 +156,14 @@ TEST_CASE("Wave synthesis: FFT sum equals the direct sum, Parseval and the spect
 TEST_CASE("Regular waves: steady state equals the transfer function, away from and at resonance",
           "[waves][cli]") {
   // verify --waves: amplitude 0.5 %, phase 1 deg (issue 11). Draugen Tc1 = 4.20 s (state-space radiation).
-  for (const auto& [name, period, duration] : std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"regular-10s", "10.0", "400.0"}, {"regular-resonance", "4.2", "600.0"}}) {
+  // The 10-s case with the strip producer, the resonant one with the Trefftz producer (the default).
+  using Case = std::tuple<std::string, std::string, std::string, std::string>;
+  for (const auto& [name, period, duration, producer] : std::vector<Case>{
+           {"regular-10s", "10.0", "400.0", "strip"}, {"regular-resonance", "4.2", "600.0", "trefftz"}}) {
     const fs::path p = scenario(name, "draugen-regular-wave.toml",
                                 {{"period = 10.0 ", "period = " + period + " "},
-                                 {"duration = 800.0 ", "duration = " + duration + " "}});
+                                 {"duration = 800.0 ", "duration = " + duration + " "},
+                                 {"excitation = \"trefftz\"", "excitation = \"" + producer + "\""}});
     const cli_run::Run sim = cli_run::run("simulate", p);
     INFO(sim.err);
     REQUIRE(sim.code == 0);
@@ -197,8 +200,7 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer fu
   // state-space fit of A, B and the modal truncation.
   const double period = 10.0, a = 2.5, w = 2 * kPi / period;  // H = 5 m in draugen-regular-wave.toml
   const fs::path p = scenario("regular-trefftz", "draugen-regular-wave.toml",
-                              {{"excitation = \"strip\"", "excitation = \"trefftz\""},
-                               {"structural_ratio = 0.01", "structural_ratio = 0.0"},
+                              {{"structural_ratio = 0.01", "structural_ratio = 0.0"},
                                {"mode_cutoff_period = 0.2", "mode_cutoff_period = 0.05"},
                                {"duration = 800.0 ", "duration = 300.0 "}});
   const cli_run::Run sim = cli_run::run("simulate", p);
@@ -289,11 +291,11 @@ TEST_CASE("Wave bad input: exit 2 and one line; breaking waves warn", "[waves][i
       {"simulation.radiation", "none", "waves"});
   bad("tp-zero", "draugen-jonswap.toml", {{"tp = 14.0 ", "tp = 0.0 "}}, {"waves.tp", "> 0"});
   bad("excitation-unknown", "draugen-regular-wave.toml",
-      {{"excitation = \"strip\"", "excitation = \"panel\""}},
+      {{"excitation = \"trefftz\"", "excitation = \"panel\""}},
       {"waves.excitation", "\"panel\"", "\"strip\", \"trefftz\""});
-  // The Trefftz producer has the same frequency table as the strip one (0.52 .. 314 s).
-  bad("period-range-trefftz", "draugen-regular-wave.toml",
-      {{"period = 10.0 ", "period = 0.3 "}, {"excitation = \"strip\"", "excitation = \"trefftz\""}},
+  // The strip producer has the same frequency table as the Trefftz one (0.52 .. 314 s).
+  bad("period-range-strip", "draugen-regular-wave.toml",
+      {{"period = 10.0 ", "period = 0.3 "}, {"excitation = \"trefftz\"", "excitation = \"strip\""}},
       {"waves.period", "0.3", "outside the excitation table"});
   bad("no-sea", "draugen-regular-wave.toml",
       {{"[waves]", "[model_overrides]\n\"environment.sea_depth\" = 0.0\n\n[waves]"}},

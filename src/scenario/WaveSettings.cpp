@@ -38,7 +38,7 @@ WaveSettings read_wave_settings(const TomlReader& r, const std::string& path) {
   w.kind = kind == "regular"     ? WaveKind::Regular
            : kind == "irregular" ? WaveKind::Irregular
                                  : WaveKind::Elevation;
-  w.excitation = r.enum_or("waves.excitation", WaveExcitationKind::Strip, kWaveExcitationNames);
+  w.excitation = r.enum_or("waves.excitation", WaveExcitationKind::Trefftz, kWaveExcitationNames);
   w.ramp = r.number_or("waves.ramp", 0.0, Rule::NonNegative);
   if (w.kind == WaveKind::Regular) {
     w.height = r.number("waves.height", Rule::Finite);

@@ -22,7 +22,7 @@ inline constexpr NameTable<WaveExcitationKind, 2> kWaveExcitationNames{
 
 struct WaveSettings {
   WaveKind kind = WaveKind::None;
-  WaveExcitationKind excitation = WaveExcitationKind::Strip;  ///< producer of X(omega) (README, "Waves")
+  WaveExcitationKind excitation = WaveExcitationKind::Trefftz;  ///< producer of X(omega) (README, "Waves")
   double ramp = 0.0;  ///< s: half-cosine ramp of elevation and force over [0, ramp]
   // regular: eta = H/2 cos(omega t - phase)
   double height = 0.0;  ///< H, m (crest to trough)
