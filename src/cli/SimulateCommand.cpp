@@ -9,6 +9,7 @@
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
 #include "eigen/EigenAnalysis.hpp"
+#include "eigen/HeaveEigen.hpp"
 #include "hydro/StripExcitation.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/SimulationOutput.hpp"
@@ -19,6 +20,7 @@
 #include "statespace/IntegratorChoice.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
+#include "timedomain/GlobalError.hpp"
 #include "waves/WaveHistory.hpp"
 
 namespace monotower {
@@ -90,6 +92,7 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
   IntegrationResult res = integrate(td.system, td.q0, td.v0, set, on_sample);
   if (progress) std::cerr << "\n";
   SimulationRecord rec = record_samples(td, res);
+  const GlobalError ge = measure_global_error(td.system, td.q0, td.v0, set, res, td.tip_displacement);
   std::function<void(Hdf5File&)> extra;
   if (wave_history) {
     std::vector<Eigen::VectorXd> velocity;
@@ -101,8 +104,8 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
   {
     // HDF5 (Debian's serial build) is not thread-safe: campaign threads write one file at a time.
     std::lock_guard<std::mutex> lock(hdf5_mutex());
-    write_simulation(sc.output_file, sc, an, td, res, rec, coupled, name_of(sim.integrator, kIntegratorNames),
-                     set, extra);
+    write_simulation(sc.output_file, sc, an, td, res, rec, coupled, heave_eigen(an),
+                     name_of(sim.integrator, kIntegratorNames), set, ge, extra);
   }
   if (csv_too) {
     std::string csv = sc.output_file;
@@ -113,6 +116,10 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
     std::cout << fmt::format("{}: {} samples to t = {:.3f} s, {} retained modes, radiation {}, {} -> {}\n",
                              sc.name, rec.time.size(), res.last_good_time, td.modes,
                              name_of(sim.radiation, kRadiationNames), res.stats.describe(), sc.output_file);
+  if (report && ge.available)
+    std::cout << fmt::format(
+        "global error against the exact propagator: {:.3g} of the peak tip displacement ({} sample times)\n",
+        ge.max_relative, ge.times.size());
   if (!res.ok)
     throw NumericalError(res.message + " (last good time " + std::to_string(res.last_good_time) +
                          " s; the samples up to then are in " + sc.output_file + ")");

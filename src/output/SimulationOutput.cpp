@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "eigen/HeaveEigen.hpp"
 #include "output/Hdf5File.hpp"
@@ -48,15 +49,17 @@ SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResu
 
 void write_simulation(const std::string& path, const Scenario& sc, const EigenAnalysis& an,
                       const TimeDomainModel& td, const IntegrationResult& res, const SimulationRecord& r,
-                      const std::vector<Mode>& coupled, const std::string& integrator_name,
-                      const IntegratorSettings& settings, const std::function<void(Hdf5File&)>& extra) {
+                      const std::vector<Mode>& coupled, const HeavePeriod& hp,
+                      const std::string& integrator_name, const IntegratorSettings& settings,
+                      const GlobalError& ge, const std::function<void(Hdf5File&)>& extra) {
   Hdf5File f(path);
   f.attribute("/", "model", an.model().source_text);
   f.attribute("/", "scenario", sc.source_text);
   f.attribute("/", "software_version", std::string(MONOTOWER_VERSION));
   f.attribute("/", "integrator", integrator_name);
   f.attribute("/", "rtol", sc.simulation.rtol);
-  f.attribute("/", "atol", sc.simulation.atol);
+  f.attribute("/", "atol", sc.simulation.atol);  // 0: derived per coordinate (atol_effective)
+  f.attribute("/", "atol_effective", settings.atol);
   // The settings the integrator actually ran with (issue 9, item 6): the effective max_step (the
   // scenario's, capped at a quarter of the shortest pulse; 0: none) and the absolute tolerance of each
   // state component, atol x atol_scale (m on displacements, m/s on velocities: omega_i x atol).
@@ -184,7 +187,6 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
   f.write("/eigen/frozen_periods", td.frozen_periods, "s",
           "eigenperiods of the matrices actually integrated");
   f.write("/eigen/retained_periods", td.retained_periods, "s", "frozen periods of the retained modes");
-  const HeavePeriod hp = heave_eigen(an);
   f.write("/eigen/heave_period", std::vector<double>{hp.period}, "s", "heave period T_c0 of (40)");
   f.attribute("/eigen/frozen_periods", "frozen_omega", td.frozen_omega);
   // Labels of the frozen periods: Tc1, Tc2, ... in order, Tc0 for the (decoupled) heave DOF, whose
@@ -192,8 +194,7 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
   std::vector<std::string> frozen_labels;
   std::size_t heave_index = td.frozen_periods.size();
   if (td.heave) {
-    const double th = 2 * 3.14159265358979323846 *
-                      std::sqrt(td.system.M(td.modes, td.modes) / td.system.K(td.modes, td.modes));
+    const double th = 2 * kPi * std::sqrt(td.system.M(td.modes, td.modes) / td.system.K(td.modes, td.modes));
     for (std::size_t i = 0; i < td.frozen_periods.size(); ++i)
       if (heave_index == td.frozen_periods.size() ||
           std::abs(td.frozen_periods[i] - th) < std::abs(td.frozen_periods[heave_index] - th))
@@ -233,6 +234,15 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
   counter("history_points", double(st.history_points), "1", "convolution history points ever stored");
   counter("last_step", st.last_step, "s", "size of the last internal step");
   counter("wall_seconds", st.wall_seconds, "s", "wall time of the integration alone");
+  counter("matrix_exponentials", double(st.matrix_exponentials), "1",
+          "matrix exponentials computed (exact propagator)");
+  if (ge.available) {
+    f.write("/solver/global_error", ge.error, "m",
+            "|tip displacement - exact propagator| at /solver/global_error_time (LTI runs)");
+    f.write("/solver/global_error_time", ge.times, "s", "sample times of /solver/global_error");
+    f.attribute("/solver/global_error", "peak", ge.peak);
+    f.attribute("/solver/global_error", "max_relative_to_peak", ge.max_relative);
+  }
   if (extra) extra(f);  // e.g. /wave/... (output/WaveOutput)
   f.commit();
 }

@@ -5,8 +5,10 @@
 #include <string>
 
 #include "eigen/EigenAnalysis.hpp"
+#include "eigen/HeaveEigen.hpp"
 #include "scenario/Scenario.hpp"
 #include "statespace/TimeDomainModel.hpp"
+#include "timedomain/GlobalError.hpp"
 #include "timedomain/LinearIntegrator.hpp"
 
 namespace monotower {
@@ -23,8 +25,9 @@ SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResu
 
 void write_simulation(const std::string& path, const Scenario& scenario, const EigenAnalysis& analysis,
                       const TimeDomainModel& td, const IntegrationResult& result, const SimulationRecord& rec,
-                      const std::vector<Mode>& coupled, const std::string& integrator_name,
-                      const IntegratorSettings& settings, const std::function<void(Hdf5File&)>& extra = {});
+                      const std::vector<Mode>& coupled, const HeavePeriod& heave,
+                      const std::string& integrator_name, const IntegratorSettings& settings,
+                      const GlobalError& global_error, const std::function<void(Hdf5File&)>& extra = {});
 
 void write_simulation_csv(const std::string& path, const SimulationRecord& rec);
 

@@ -185,9 +185,15 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
                      "must not exceed simulation.duration = " + num(sim.duration));
   sim.integrator = r.enum_or("simulation.integrator", sim.integrator, kIntegratorNames);
   sim.rtol = r.number_or("simulation.rtol", sim.rtol, Rule::Positive);
-  sim.atol = r.number_or("simulation.atol", sim.atol, Rule::Positive);
+  // Absent: 0, derived per coordinate from rtol and the coordinate's scale (README, "Tolerances").
+  if (r.has("simulation.atol")) sim.atol = r.number_or("simulation.atol", sim.atol, Rule::Positive);
   sim.max_step = r.number_or("simulation.max_step", sim.max_step, Rule::NonNegative);
   sim.radiation = r.enum_or("simulation.radiation", sim.radiation, kRadiationNames);
+  if (sim.integrator == IntegratorKind::Exact && sim.radiation == RadiationKind::Convolution)
+    throw InputError(
+        path, "simulation.integrator", "\"exact\"",
+        "needs a linear time-invariant run: simulation.radiation = \"state-space\", \"frozen\" or "
+        "\"none\" (a convolution has no finite state), not \"convolution\"");
   sim.frozen_omega = r.number_or("simulation.frozen_omega", sim.frozen_omega, Rule::NonNegative);
   sim.mode_cutoff_period =
       r.number_or("simulation.mode_cutoff_period", sim.mode_cutoff_period, Rule::Positive);

@@ -25,10 +25,12 @@ inline constexpr NameTable<PulseShape, 2> kPulseShapeNames{
 enum class LoadDirection { Horizontal, Vertical };
 inline constexpr NameTable<LoadDirection, 2> kLoadDirectionNames{
     {{LoadDirection::Horizontal, "horizontal"}, {LoadDirection::Vertical, "vertical"}}};
-enum class IntegratorKind { CvodeBdf, CvodeAdams, Ida };
-inline constexpr NameTable<IntegratorKind, 3> kIntegratorNames{{{IntegratorKind::CvodeBdf, "cvode-bdf"},
+// Exact: the discrete propagator e^{A dt} of a linear time-invariant run (issue 10; not with convolution).
+enum class IntegratorKind { CvodeBdf, CvodeAdams, Ida, Exact };
+inline constexpr NameTable<IntegratorKind, 4> kIntegratorNames{{{IntegratorKind::CvodeBdf, "cvode-bdf"},
                                                                 {IntegratorKind::CvodeAdams, "cvode-adams"},
-                                                                {IntegratorKind::Ida, "ida"}}};
+                                                                {IntegratorKind::Ida, "ida"},
+                                                                {IntegratorKind::Exact, "exact"}}};
 enum class RadiationKind { Convolution, StateSpace, Frozen, None };
 inline constexpr NameTable<RadiationKind, 4> kRadiationNames{{{RadiationKind::Convolution, "convolution"},
                                                               {RadiationKind::StateSpace, "state-space"},
@@ -53,7 +55,8 @@ struct SimulationSettings {
   double duration = 100.0;        // s
   double sample_interval = 0.05;  // s
   IntegratorKind integrator = IntegratorKind::CvodeBdf;
-  double rtol = 1e-8, atol = 1e-10;
+  double rtol = 1e-8;
+  double atol = 0;        // m; 0 (key absent): derived per coordinate from rtol and its scale (README)
   double max_step = 0.0;  // s, 0: none
   RadiationKind radiation = RadiationKind::Convolution;
   double frozen_omega = 0.0;        // rad/s, 0: the first coupled eigenfrequency

@@ -27,12 +27,10 @@ void assemble_loads(const Scenario& sc, const std::function<Eigen::RowVectorXd(d
     const Eigen::Index p = td.system.F.cols();
     td.system.F.conservativeResize(n, p + 1);
     td.system.F.col(p) = col;
-    const Load ld = l;
-    td.system.u.push_back([ld](double t) {
-      const double s = t - ld.start;
-      if (s < 0 || s > ld.duration) return 0.0;
-      return ld.kind == PulseShape::Rectangular ? ld.peak : ld.peak * std::sin(kPi * s / ld.duration);
-    });
+    // Exact pieces, so that the exact propagator integrates the pulse without error (LoadSignal.hpp).
+    td.system.u.push_back(l.kind == PulseShape::Rectangular
+                              ? LoadSignal::rectangular(l.start, l.duration, l.peak)
+                              : LoadSignal::half_sine(l.start, l.duration, l.peak));
   }
   if (td.system.F.size() == 0) td.system.F = Eigen::MatrixXd::Zero(n, 0);
   // A pulse must not be stepped over (from rest the solver's step grows without bound).

@@ -21,6 +21,7 @@
 #include <type_traits>
 
 #include "core/Errors.hpp"
+#include "timedomain/ExactPropagator.hpp"
 #include "timedomain/RadiationConvolution.hpp"
 #include "timedomain/RadiationStateSpace.hpp"
 #include "timedomain/RetardationKernel.hpp"
@@ -590,6 +591,53 @@ void run_ida(const LinearSystem& sys, const Eigen::VectorXd& q0, const Eigen::Ve
   if (auto* c = a.convolution()) st.history_points = c->accepted_count();
 }
 
+void run_exact(const LinearSystem& sys, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
+               const IntegratorSettings& o, Sink& sink) {
+  if (sys.radiation.model == RadiationModel::Convolution)
+    throw InputError(
+        "time integration: the exact propagator needs a linear time-invariant system (radiation none, frozen "
+        "or state-space); a convolution has no finite state");
+  const FirstOrderForm f = first_order_form(sys, q0, v0);
+  ExactPropagator prop(f.A, f.B, sys.u);
+  Assembled a(sys, true);  // the sample's q'', P^T f_r and F u
+  IntegrationResult& res = sink.result;
+  Eigen::VectorXd y = f.x0;
+  const std::vector<double> ts = sample_times(o);
+  res.ok = true;
+  try {
+    if (!sink.put(a.sample(0.0, y.data(), nullptr))) {
+      res.ok = false;
+      res.message = sink.failure;
+      return;
+    }
+    for (std::size_t k = 1; k < ts.size(); ++k) {
+      // The nominal interval on the grid k dt (the state then is at exactly k dt; ts[k] is its
+      // rounded label); only a last partial interval differs.
+      const double h = ts[k] < static_cast<double>(k) * o.sample_interval * (1 - 1e-12)
+                           ? ts[k] - static_cast<double>(k - 1) * o.sample_interval
+                           : o.sample_interval;
+      prop.advance(y, ts[k - 1], h);
+      if (!y.allFinite()) {
+        res.ok = false;
+        res.message = fmt::format("exact propagator: non-finite state at t = {} s", ts[k]);
+        return;
+      }
+      if (!sink.put(a.sample(ts[k], y.data(), nullptr))) {
+        res.ok = false;
+        res.message = sink.failure;
+        return;
+      }
+    }
+    res.message = fmt::format("exact propagator reached t = {} s", ts.back());
+  } catch (const NumericalError& e) {
+    res.ok = false;
+    res.message = fmt::format("exact propagator stopped after t = {} s: {}", res.last_good_time, e.what());
+  }
+  res.stats.steps = prop.steps();
+  res.stats.matrix_exponentials = prop.exponentials();
+  res.stats.last_step = o.sample_interval;
+}
+
 const char* method_name(Method m) {
   switch (m) {
     case Method::CvodeBdf:
@@ -598,6 +646,8 @@ const char* method_name(Method m) {
       return "cvode-adams";
     case Method::Ida:
       return "ida";
+    case Method::Exact:
+      return "exact";
   }
   return "?";
 }
@@ -617,9 +667,10 @@ std::string SolverStats::describe() const {
   return fmt::format(
       "steps {}, rhs/residual evaluations {}, error-test failures {}, nonlinear iterations {}, nonlinear "
       "convergence failures {}, linear setups {}, Jacobian evaluations {}, last step {:.3g} s, wall {:.3f} "
-      "s{}",
+      "s{}{}",
       steps, rhs_evals, err_test_fails, nonlin_iters, nonlin_conv_fails, lin_setups, jac_evals, last_step,
-      wall_seconds, history_points ? fmt::format(", convolution history {} points", history_points) : "");
+      wall_seconds, history_points ? fmt::format(", convolution history {} points", history_points) : "",
+      matrix_exponentials ? fmt::format(", matrix exponentials {}", matrix_exponentials) : "");
 }
 
 IntegrationResult integrate(const LinearSystem& system, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
@@ -631,7 +682,9 @@ IntegrationResult integrate(const LinearSystem& system, const Eigen::VectorXd& q
   Sink sink{result, on_sample, store_samples, {}};
   if (store_samples)
     result.samples.reserve(static_cast<std::size_t>(settings.duration / settings.sample_interval) + 2);
-  if (settings.method == Method::Ida)
+  if (settings.method == Method::Exact)
+    run_exact(system, q0, v0, settings, sink);
+  else if (settings.method == Method::Ida)
     run_ida(system, q0, v0, settings, sink);
   else
     run_cvode(system, q0, v0, settings, sink);

@@ -24,18 +24,23 @@
 // Every step is taken in one-step mode (CV_ONE_STEP / IDA_ONE_STEP) with the stop time = duration;
 // samples come from CVodeGetDky / IDAGetDky, the convolution history is appended after each
 // accepted step only (never at trial times).
+//   Exact      linear time-invariant systems only (radiation none or state space; loads given as exact
+//              LoadSignal pieces): y(t_{k+1}) = e^{A dt} y(t_k) + Gamma(dt) z(t_k) on the sample grid,
+//              broken at every load discontinuity (ExactPropagator); rtol, atol and max_step are unused.
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "timedomain/LoadSignal.hpp"
+
 namespace monotower {
 
 class RetardationKernel;
 struct RadiationStateSpace;
 
-enum class Method { CvodeBdf, CvodeAdams, Ida };
+enum class Method { CvodeBdf, CvodeAdams, Ida, Exact };
 enum class RadiationModel { None, Convolution, StateSpace };
 
 struct Radiation {
@@ -47,9 +52,9 @@ struct Radiation {
 };
 
 struct LinearSystem {
-  Eigen::MatrixXd M, C, K;                       ///< n x n; an empty C means zero
-  Eigen::MatrixXd F;                             ///< n x p (p = u.size(); may be empty with p = 0)
-  std::vector<std::function<double(double)>> u;  ///< p scalar load functions of t
+  Eigen::MatrixXd M, C, K;    ///< n x n; an empty C means zero
+  Eigen::MatrixXd F;          ///< n x p (p = u.size(); may be empty with p = 0)
+  std::vector<LoadSignal> u;  ///< p scalar loads u_k(t) (exact pieces, or a general callable)
   Radiation radiation;
 };
 
@@ -81,7 +86,8 @@ using SampleCallback = std::function<void(const Sample&)>;
 struct SolverStats {
   long steps = 0, rhs_evals = 0, err_test_fails = 0, nonlin_iters = 0, nonlin_conv_fails = 0;
   long lin_setups = 0, jac_evals = 0;
-  double last_step = 0.0;  ///< [s]
+  long matrix_exponentials = 0;  ///< Exact: distinct step lengths exponentiated
+  double last_step = 0.0;        ///< [s]
   double wall_seconds = 0.0;
   std::size_t history_points = 0;  ///< convolution points ever stored (steps + 1)
   std::string describe() const;

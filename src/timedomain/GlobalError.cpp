@@ -1,0 +1,45 @@
+#include "timedomain/GlobalError.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace monotower {
+
+GlobalError measure_global_error(const LinearSystem& sys, const Eigen::VectorXd& q0,
+                                 const Eigen::VectorXd& v0, const IntegratorSettings& settings,
+                                 const IntegrationResult& run, const Eigen::RowVectorXd& row, int count) {
+  GlobalError g;
+  if (settings.method == Method::Exact || sys.radiation.model == RadiationModel::Convolution ||
+      run.samples.size() < 2 || count < 1)
+    return g;
+  for (const auto& u : sys.u)
+    if (!u.exact()) return g;
+  IntegratorSettings ex = settings;
+  ex.method = Method::Exact;
+  const std::size_t S = run.samples.size();
+  std::vector<std::size_t> pick;
+  for (int i = 1; i <= count; ++i) pick.push_back((S - 1) * static_cast<std::size_t>(i) / count);
+  pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
+  std::size_t k = 0, next = 0;
+  auto on_sample = [&](const Sample& s) {
+    const double y = row.dot(s.q);
+    g.peak = std::max(g.peak, std::abs(y));
+    if (next < pick.size() && k == pick[next]) {
+      g.times.push_back(s.t);
+      g.error.push_back(std::abs(row.dot(run.samples[k].q) - y));
+      ++next;
+    }
+    ++k;
+  };
+  // Up to the run's last sample (a failed run is compared where it got to).
+  ex.duration = std::min(settings.duration, run.samples.back().t);
+  if (!(ex.duration > 0)) return g;
+  const IntegrationResult r = integrate(sys, q0, v0, ex, on_sample, false);
+  if (!r.ok || g.times.empty()) return {};
+  g.available = true;
+  const double emax = *std::max_element(g.error.begin(), g.error.end());
+  g.max_relative = g.peak > 0 ? emax / g.peak : emax;
+  return g;
+}
+
+}  // namespace monotower

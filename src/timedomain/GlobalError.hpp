@@ -1,0 +1,26 @@
+#pragma once
+// The measured global error of a CVODE/IDA run of a linear time-invariant system: the same system
+// integrated by the exact propagator, compared at a few sample times (issue 10: every LTI run stores it
+// as /solver/global_error). Cheap: one matrix exponential plus one matrix-vector product per sample.
+#include <Eigen/Core>
+#include <vector>
+
+#include "timedomain/LinearIntegrator.hpp"
+
+namespace monotower {
+
+struct GlobalError {
+  bool available = false;     ///< false for a convolution run, a general load or the exact run itself
+  std::vector<double> times;  ///< s, the sample times compared
+  std::vector<double> error;  ///< |y_run - y_exact| at those times (units of the output row)
+  double peak = 0;            ///< max |y_exact| over all samples
+  double max_relative = 0;    ///< max error / peak
+};
+
+/// y = output_row . q; count sample times spread evenly over the run (always including the last one).
+GlobalError measure_global_error(const LinearSystem& system, const Eigen::VectorXd& q0,
+                                 const Eigen::VectorXd& v0, const IntegratorSettings& settings,
+                                 const IntegrationResult& run, const Eigen::RowVectorXd& output_row,
+                                 int count = 10);
+
+}  // namespace monotower

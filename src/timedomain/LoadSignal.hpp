@@ -1,0 +1,54 @@
+#pragma once
+// LoadSignal: one scalar load history u(t) of the integrator (LinearIntegrator.hpp, F u(t)).
+// Either a general callable (CVODE/IDA only), or an exact description usable by the exact propagator
+// (ExactPropagator.hpp): pieces on [t0, t1), zero outside every piece, each
+//   u(t) = a + b (t - t0) + c sin(omega (t - t0)) + d cos(omega (t - t0)),
+// with one omega per signal (omega = 0: the sine/cosine terms are unused). This holds the scenario's
+// rectangular and half-sine pulses exactly, any piecewise-linear history on a time grid (e.g. a wave
+// excitation force precomputed on a fine grid), and a sinusoid switched on at t0.
+// The exact propagator breaks its steps at every piece boundary, so jumps are integrated exactly.
+#include <functional>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace monotower {
+
+struct LoadPiece {
+  double t0 = 0, t1 = 0;              ///< [s], t0 < t1
+  double a = 0, b = 0, c = 0, d = 0;  ///< units of u; b per second
+};
+
+class LoadSignal {
+ public:
+  LoadSignal() = default;
+  /// A general load (not exact): the exact propagator refuses it.
+  template <class F, class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, LoadSignal>>,
+            class = decltype(double(std::declval<const F&>()(0.0)))>
+  LoadSignal(F f) : general_(std::function<double(double)>(f)) {}  // NOLINT: implicit, so {lambda} works
+
+  /// Exact pieces (sorted, non-overlapping; checked); omega in rad/s shared by every piece.
+  static LoadSignal pieces(std::vector<LoadPiece> pieces, double omega = 0.0);
+  /// peak on [start, start + duration).
+  static LoadSignal rectangular(double start, double duration, double peak);
+  /// peak sin(pi (t - start) / duration) on [start, start + duration).
+  static LoadSignal half_sine(double start, double duration, double peak);
+  /// Linear between the samples (t_i, u_i) (t strictly increasing, >= 2 points), zero outside [t_0, t_last).
+  static LoadSignal piecewise_linear(const std::vector<double>& t, const std::vector<double>& u);
+
+  double operator()(double t) const;
+  explicit operator bool() const { return exact_ || static_cast<bool>(general_); }
+  bool exact() const { return exact_; }
+  double omega() const { return omega_; }
+  const std::vector<LoadPiece>& piece_list() const { return pieces_; }
+  /// The piece holding t (t0 <= t < t1), or nullptr (u = 0 there).
+  const LoadPiece* piece_at(double t) const;
+
+ private:
+  std::function<double(double)> general_;
+  bool exact_ = false;
+  double omega_ = 0;
+  std::vector<LoadPiece> pieces_;
+};
+
+}  // namespace monotower
