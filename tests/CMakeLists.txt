@@ -15,6 +15,9 @@ endif()
 set(MONOTOWER_SLOW_TESTS test_answers test_bad_scenarios test_eigen_convergence test_external_trefftz
     test_hermite_trefftz test_paper_tables test_period_convergence test_radiation_coupling test_scenarios
     test_temporary_files test_timedomain test_verify)
+set(MONOTOWER_TEST_CACHE ${CMAKE_BINARY_DIR}/test-hydro-cache)
+add_test(NAME hydro_cache_reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${MONOTOWER_TEST_CACHE})
+set_tests_properties(hydro_cache_reset PROPERTIES FIXTURES_SETUP hydro_cache LABELS quick)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -31,7 +34,11 @@ foreach(src ${TEST_SOURCES})
   else()
     set(label quick)
   endif()
-  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600 LABELS ${label})
+  # A private hydro cache (issue 10): tests never read or fill the user's ~/.cache/monotower; it is
+  # emptied at the start of every ctest run (fixture hydro_cache), so no entry outlives the build it
+  # came from.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600 LABELS ${label}
+    ENVIRONMENT "MONOTOWER_CACHE=${MONOTOWER_TEST_CACHE}" FIXTURES_REQUIRED hydro_cache)
 endforeach()
 # Python checks of output files (Debian's python3-h5py), run by CTest.
 file(GLOB PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/py/test_*.py)
@@ -39,7 +46,8 @@ foreach(py ${PY_TESTS})
   get_filename_component(name ${py} NAME_WE)
   add_test(NAME py_${name} COMMAND /usr/bin/python3 ${py} $<TARGET_FILE:monotower>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(py_${name} PROPERTIES LABELS slow)  # each runs the executable on a model
+  set_tests_properties(py_${name} PROPERTIES LABELS slow  # each runs the executable on a model
+    ENVIRONMENT "MONOTOWER_CACHE=${MONOTOWER_TEST_CACHE}" FIXTURES_REQUIRED hydro_cache)
 endforeach()
 # The stage layering of src/CMakeLists.txt, checked on the includes (header-only back-edges included).
 add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layering.py

@@ -4,6 +4,7 @@
 // (unless a shard) turns the journal into the campaign HDF5 file (output/CampaignOutput). A journal of
 // the same campaign found at start is resumed: its samples are not recomputed.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct RunOptions {
   /// splitting of a long run); a later run resumes.
   std::int64_t stop_after = 0;
   ScenarioSimulator simulate;  // scenario campaigns: the simulate pipeline
+  /// The hydrodynamic databases shared by the samples (one per distinct hydro inputs; issue 10); nullptr:
+  /// every sample computes its own.
+  std::shared_ptr<HydroDatabases> hydro;
 };
 
 /// The journal of a run: "<output>.journal", or "<output without .h5>.shard-K-of-N.journal" for a shard.

@@ -25,13 +25,11 @@ AnalysisOptions analysis_options(const Campaign& c) {
   AnalysisOptions o;
   o.external = c.external;
   o.internal = c.internal;
+  o.interpolated_hydro = true;  // every sample has its own sigma^2: read the shared database's panels
   return o;
 }
 
 // The eigen outputs of one analysis; only the quantities asked for are computed.
-// Hydrodynamic reuse (issue 10): every sample builds its own EigenAnalysis, so A(omega) is solved afresh
-// for each sample. Samples that share the hydro-relevant inputs should read one HydroDatabase instead:
-// this function is the one place to hand it in when the database lands.
 void eigen_outputs(const Campaign& c, const EigenAnalysis& an, std::vector<double>& out) {
   int ns = 0, nc = 0;
   bool heave = false;
@@ -122,20 +120,25 @@ std::vector<Override> sample_overrides(const Campaign& c, const std::vector<doub
 }
 
 SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector<double>& inputs,
-                        const std::string& work_dir, const ScenarioSimulator& simulate) {
+                        const std::string& work_dir, const ScenarioSimulator& simulate,
+                        HydroDatabases* hydro) {
+  // Samples that share the hydro inputs read one database (issue 10): A(omega) is solved once.
+  auto database = [&](const Model& m) {
+    return hydro ? hydro->for_model(m, c.external, c.internal) : std::shared_ptr<const HydroDatabase>{};
+  };
   SampleResult r;
   r.outputs.assign(c.outputs.size(), kNaN);
   try {
     const auto overrides = sample_overrides(c, inputs);
     if (c.target == Target::Model) {
       const Model model = load_model_text(c.target_text, c.target_path, overrides);
-      const EigenAnalysis an(model, analysis_options(c));
+      const EigenAnalysis an(model, analysis_options(c), database(model));
       eigen_outputs(c, an, r.outputs);
     } else {
       Scenario sc = load_scenario(c.target_path, overrides);
       sc.output_file = fmt::format("{}/sample-{}.h5", work_dir, index);
       if (!simulate) throw InputError("scenario campaigns need the simulate pipeline (none handed in)");
-      simulate(sc, c.external, c.internal);
+      simulate(sc, c.external, c.internal, database(sc.model));
       scenario_outputs(c, sc, r.outputs);
       std::error_code ec;
       fs::remove(sc.output_file, ec);
@@ -143,7 +146,7 @@ SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector
             return o.source == Source::SloshingPeriod || o.source == Source::HeavePeriod ||
                    o.source == Source::HeaveDryPeriod;
           }))
-        eigen_outputs(c, EigenAnalysis(sc.model, analysis_options(c)), r.outputs);
+        eigen_outputs(c, EigenAnalysis(sc.model, analysis_options(c), database(sc.model)), r.outputs);
     }
     r.ok = true;
   } catch (const std::exception& e) {

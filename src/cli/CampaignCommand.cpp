@@ -9,6 +9,7 @@
 #include "campaign/CampaignFile.hpp"
 #include "campaign/CampaignRunner.hpp"
 #include "cli/Commands.hpp"
+#include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
 #include "scenario/Scenario.hpp"
 
@@ -24,6 +25,7 @@ struct CampaignArgs {
   std::string merge_output;
   bool merge_csv = false;
   CLI::App* merge = nullptr;
+  HydroSource hydro;
 };
 
 // "K/N", else K from SLURM_ARRAY_TASK_ID and N from SLURM_ARRAY_TASK_COUNT when only one or neither is given.
@@ -59,11 +61,19 @@ int run(const CampaignArgs& a) {
   o.csv = a.csv;
   o.progress = !a.quiet;
   o.stop_after = a.stop_after;
-  o.simulate = [](const Scenario& sc, HydroLevel external, HydroLevel internal) {
-    simulate_scenario(sc, external, internal, false, false);
+  o.simulate = [](const Scenario& sc, HydroLevel external, HydroLevel internal,
+                  std::shared_ptr<const HydroDatabase> hydro) {
+    AnalysisOptions opt;
+    opt.external = external;
+    opt.internal = internal;
+    opt.interpolated_hydro = true;  // every sample has its own sigma^2: read the shared database's panels
+    simulate_scenario(sc, opt, std::move(hydro), false, false);
   };
+  o.hydro = std::make_shared<HydroDatabases>(a.hydro);
   if (!a.shard.empty()) parse_shard(a.shard, o.shard, o.shards);
-  return campaign::run_campaign(c, o);
+  const int rc = campaign::run_campaign(c, o);
+  o.hydro->store_all();
+  return rc;
 }
 
 }  // namespace
@@ -79,6 +89,7 @@ void register_campaign(CLI::App& app, std::vector<CommandRunner>& runners) {
                   "K/N: run samples i with i mod N = K into a shard file (Slurm job arrays; K, N default to "
                   "SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT)");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
+  ModelOptions::add_hydro_options(cmd, a->hydro);
   cmd->add_option("--stop-after", a->stop_after,
                   "stop after N new samples, leaving the journal as a killed run would (a later run resumes)")
       ->check(CLI::Range(std::int64_t(1), std::int64_t(1) << 40));

@@ -1,6 +1,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace monotower {
@@ -9,6 +10,8 @@ struct VerifyRequest;
 }
 struct Scenario;
 enum class HydroLevel;
+class HydroDatabase;
+struct AnalysisOptions;
 
 struct CommandRunner {
   CLI::App* command;
@@ -32,8 +35,10 @@ int run_verify(const std::string& file, const spectral::VerifyRequest& request, 
 /// The simulate pipeline on a loaded scenario (SimulateCommand.cpp; campaigns of scenarios use it): eigen,
 /// time-domain model, integration, the output file sc.output_file (and its CSV). `report`: progress line
 /// and summary. Throws NumericalError when the integration stops early (the file holds what was computed).
-void simulate_scenario(const Scenario& scenario, HydroLevel external, HydroLevel internal, bool csv_too,
-                       bool report);
+/// analysis: the hydro levels (and whether the sigma^2 iterations read the database's panels);
+/// hydro: the model's frequency-domain database (nullptr: computed for this run, not persisted).
+void simulate_scenario(const Scenario& scenario, const AnalysisOptions& analysis,
+                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report);
 
 inline void register_commands(CLI::App& app, std::vector<CommandRunner>& runners) {
   register_eigen(app, runners);

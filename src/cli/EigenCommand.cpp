@@ -28,8 +28,10 @@ int run_eigen(const EigenArgs& a) {
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   AnalysisOptions opt = a.model.analysis();
   opt.modes = a.modes;
-  EigenAnalysis an(model, opt);
+  const OpenedHydro hydro = a.model.open_hydro_for(model);
+  EigenAnalysis an(model, opt, hydro.database);
   EigenReport report = make_eigen_report(an, a.modes);
+  store_hydro(hydro);
   if (a.json) {
     std::cout << eigen_report_json(report) << "\n";
   } else {

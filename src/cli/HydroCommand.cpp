@@ -6,12 +6,12 @@
 #include <iostream>
 #include <memory>
 
+#include "basis/BeamBasis.hpp"
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
-#include "eigen/EigenAnalysis.hpp"
-#include "eigen/HeaveEigen.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/HydroDatabaseFile.hpp"
 
 namespace monotower {
 namespace {
@@ -28,39 +28,43 @@ int run_hydro(const HydroArgs& a) {
     throw InputError("--omega-from/--omega-to", "omega", fmt::format("{} .. {}", a.from, a.to),
                      "need 0 < omega-from < omega-to (rad/s)");
   Model model = load_model(a.model.path, a.model.overrides());
-  EigenAnalysis an(model, a.model.analysis());
-  const auto& ext = an.external();
+  // The file is the database format (issue 10): the panels over [from, to] plus the samples on the
+  // requested grid, both from the model's database (--hydro, the cache or computed).
+  const OpenedHydro hydro = a.model.open_hydro_for(model);
+  const HydroDatabase& db = *hydro.database;
+  db.fill(a.from, a.to);
   std::vector<double> omega;
   std::vector<Eigen::MatrixXd> added, damping;
   std::vector<double> a33, b33;
   for (int i = 0; i < a.count; ++i) {
     const double w = a.count == 1 ? a.from : a.from + (a.to - a.from) * i / (a.count - 1);
+    const HydroSample s = db.sample(w);
     omega.push_back(w);
-    added.push_back(ext.added_mass(w));
-    damping.push_back(ext.damping(w));
-    const HeaveCoefficients h = heave_coefficients(an, w);
-    a33.push_back(h.added_mass);
-    b33.push_back(h.damping);
-    std::cerr << fmt::format("\rhydro {}: {}/{}  omega = {:.4g} rad/s", model.name, i + 1, a.count, w)
-              << std::flush;
+    added.push_back(s.A);
+    damping.push_back(s.B);
+    a33.push_back(s.a33);
+    b33.push_back(s.b33);
   }
-  std::cerr << "\n";
   Hdf5File f(a.output);
   f.attribute("/", "model", model.source_text);
   f.attribute("/", "software_version", std::string(MONOTOWER_VERSION));
-  f.attribute("/", "hydro_external", name_of(ext.level(), kHydroLevelNames));
-  f.attribute("/", "basis", an.basis().description());
+  f.attribute("/", "hydro_external", name_of(db.level(), kHydroLevelNames));
+  f.attribute("/", "basis", BeamBasis(model).description());
   f.write("/omega", omega, "rad/s", "angular frequency");
   f.write("/added_mass", added, "kg", "A(omega), count x Q x Q over the basis (weights in m)");
   f.write("/damping", damping, "kg/s", "B(omega), count x Q x Q over the basis");
-  f.write("/added_mass_zero", ext.added_mass_zero(), "kg", "A(0), rigid lid");
-  f.write("/added_mass_infinity", ext.added_mass_infinity(), "kg",
-          "A(infinity), psi = 0 on the free surface");
+  f.write("/added_mass_zero", db.added_mass_zero(), "kg", "A(0), rigid lid");
+  f.write("/added_mass_infinity", db.added_mass_infinity(), "kg", "A(infinity), psi = 0 on the free surface");
   f.write("/heave/added_mass", a33, "kg", "A33(omega), eq. (41)");
   f.write("/heave/damping", b33, "kg/s", "B33(omega)");
+  write_hydro_database(f, db);
   f.commit();
-  std::cout << fmt::format("wrote {} ({} frequencies, Q = {}, external level {})\n", a.output, a.count,
-                           an.basis().size(), name_of(ext.level(), kHydroLevelNames));
+  store_hydro(hydro);
+  std::cout << fmt::format(
+      "wrote {} ({} frequencies, Q = {}, external level {}; database key {} from {}, {} panels, {} fresh "
+      "solves)\n",
+      a.output, a.count, db.added_mass_infinity().rows(), name_of(db.level(), kHydroLevelNames), db.key(),
+      hydro.origin, db.panels().size(), db.fresh_solves());
   return 0;
 }
 

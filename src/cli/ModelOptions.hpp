@@ -7,6 +7,7 @@
 #include "core/Errors.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
+#include "output/HydroCache.hpp"
 
 namespace monotower {
 
@@ -22,12 +23,26 @@ struct ModelOptions {
   std::string path;
   std::vector<std::string> sets;
   std::string external = "trefftz", internal = "trefftz";
+  HydroSource hydro;
 
   void add_to(CLI::App* cmd) {
     cmd->add_option("model", path, "model file (TOML), e.g. models/draugen.toml")->required();
     cmd->add_option("--set", sets, "override a model key: --set soil.shear_modulus=2.456e8 (repeatable)");
     cmd->add_option("--external", external, "external sea-water level: strip | trefftz ");
     cmd->add_option("--internal", internal, "contained-liquid level: strip | trefftz ");
+    add_hydro_options(cmd, hydro);
+  }
+  static void add_hydro_options(CLI::App* cmd, HydroSource& hydro) {
+    cmd->add_option("--hydro", hydro.file,
+                    "hydrodynamic database (HDF5 from `monotower hydro` or the cache) for this model");
+    cmd->add_flag("--no-cache", hydro.no_cache,
+                  "neither read nor write the hydro cache ($MONOTOWER_CACHE, else $XDG_CACHE_HOME/monotower, "
+                  "else ~/.cache/monotower)");
+  }
+  /// The model's database: --hydro, the cache or computed (store_hydro after the run).
+  OpenedHydro open_hydro_for(const Model& model) const {
+    const AnalysisOptions a = analysis();
+    return open_hydro(model, a.external, a.internal, hydro);
   }
   std::vector<Override> overrides() const {
     std::vector<Override> o;

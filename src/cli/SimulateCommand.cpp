@@ -12,6 +12,7 @@
 #include "eigen/HeaveEigen.hpp"
 #include "hydro/StripExcitation.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/HydroCache.hpp"
 #include "output/SimulationOutput.hpp"
 #include "output/WaveOutput.hpp"
 #include "scenario/Scenario.hpp"
@@ -33,6 +34,7 @@ struct SimulateArgs {
   bool csv = false;
   bool verify = false;
   std::string external = "trefftz", internal = "trefftz";
+  HydroSource hydro;
 };
 
 int run_simulate(const SimulateArgs& a) {
@@ -40,25 +42,26 @@ int run_simulate(const SimulateArgs& a) {
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   Scenario sc = load_scenario(a.scenario, overrides);
   if (!a.output.empty()) sc.output_file = a.output;
-  simulate_scenario(sc, hydro_level("--external", a.external), hydro_level("--internal", a.internal),
-                    a.csv || sc.csv, true);
+  AnalysisOptions opt;
+  opt.external = hydro_level("--external", a.external);
+  opt.internal = hydro_level("--internal", a.internal);
+  const OpenedHydro hydro = open_hydro(sc.model, opt.external, opt.internal, a.hydro);
+  simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true);
+  store_hydro(hydro);  // the kernel's B(omega) included
   if (a.verify) return run_verify(sc.output_file, spectral::VerifyRequest{}, false);
   return 0;
 }
 
 }  // namespace
 
-void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel internal, bool csv_too,
-                       bool report) {
+void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
+                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report) {
   // [waves]: every check before the heavy work (waves/WaveHistory).
   const waves::WavePlan wave_plan =
       waves::plan_waves(sc.waves, sc.model, name_of(sc.simulation.radiation, kRadiationNames),
                         sc.simulation.duration, sc.simulation.sample_interval);
   for (const auto& w : wave_plan.warnings) std::cerr << "warning: " << w << "\n";
-  AnalysisOptions opt;
-  opt.external = external;
-  opt.internal = internal;
-  EigenAnalysis an(sc.model, opt);
+  EigenAnalysis an(sc.model, opt, std::move(hydro));
   TimeDomainModel td = build_time_domain(an, sc);
   const int reported_modes = std::min(td.modes, 12);
   std::vector<Mode> coupled = an.coupled_modes(reported_modes);
@@ -139,6 +142,7 @@ void register_simulate(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_flag("--verify", args->verify, "run the spectral check (verify) on the output file at the end");
   cmd->add_option("--external", args->external, "external sea-water level: strip | trefftz");
   cmd->add_option("--internal", args->internal, "contained-liquid level: strip | trefftz");
+  ModelOptions::add_hydro_options(cmd, args->hydro);
   runners.push_back({cmd, [args] { return run_simulate(*args); }});
 }
 

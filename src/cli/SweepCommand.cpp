@@ -15,6 +15,7 @@
 #include "model/ModelFile.hpp"
 #include "output/EigenOutput.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/HydroCache.hpp"
 #include "output/TextFile.hpp"
 
 namespace monotower {
@@ -42,17 +43,23 @@ int run_sweep(const SweepArgs& a) {
   // The base model (with --set, before the swept key), stored in the HDF5 file beside the results.
   const Model base = load_model(a.model.path, a.model.overrides());
   std::vector<EigenReport> reports;
+  // One database per distinct set of hydro inputs: a sweep over the soil, the top body or a segment's E
+  // reuses one (issue 10); the profile, levels, depths or discretisation get their own.
+  HydroDatabases databases(a.model.hydro);
   for (std::size_t i = 0; i < values.size(); ++i) {
     auto overrides = a.model.overrides();
     overrides.push_back({a.param, fmt::format("{:.17g}", values[i])});
     Model model = load_model(a.model.path, overrides);
-    EigenAnalysis an(model, a.model.analysis());
+    AnalysisOptions opt = a.model.analysis();
+    opt.interpolated_hydro = true;  // every value has its own sigma^2: read the database's panels
+    EigenAnalysis an(model, opt, databases.for_model(model, opt.external, opt.internal));
     reports.push_back(make_eigen_report(an, a.modes));
     std::cerr << fmt::format("\rsweep {}: {}/{}  {} = {:.6g}", model.name, i + 1, values.size(), a.param,
                              values[i])
               << std::flush;
   }
   std::cerr << "\n";
+  databases.store_all();
   // CSV: one row per value; T_k, T_sk, T_ck, T0, T_c0 columns.
   const auto& r0 = reports.front();
   const std::size_t nt = r0.structural.size(), ns = r0.sloshing_periods.size(), nc = r0.coupled.size();

@@ -8,6 +8,7 @@
 #include "core/IndependentJobs.hpp"
 #include "eigen/SymmetricDefinite.hpp"
 #include "hydro/HydroFactory.hpp"
+#include "hydro/HydroProblem.hpp"
 
 namespace monotower {
 namespace {
@@ -47,22 +48,28 @@ int iterate_mode(int k, bool dependent, const AnalysisOptions& o, const char* wh
 }
 }  // namespace
 
-EigenAnalysis::EigenAnalysis(const Model& model, AnalysisOptions options)
+EigenAnalysis::EigenAnalysis(const Model& model, AnalysisOptions options,
+                             std::shared_ptr<const HydroDatabase> hydro)
     : model_(model),
       options_(std::move(options)),
       geometry_(model_),
       basis_(model_),
       sloshing_(geometry_, model_.has_liquid() ? model_.discretisation.sloshing_modes : 0),
       structure_(assemble_structure(geometry_, basis_)) {
-  internal_ = make_internal(geometry_, basis_, sloshing_, options_.internal);
-  external_ = make_external(geometry_, basis_, options_.external);
-  if (options_.external == HydroLevel::Trefftz && model_.has_sea() && !model_.soil.rigid)
-    heave_ = std::make_unique<HeaveRadiation>(geometry_, HeaveOptions::from_model(model_));
+  hydro_ = hydro ? std::move(hydro) : make_hydro_database(model_, options_.external, options_.internal);
+}
+
+HydroSample EigenAnalysis::hydro_at(double omega) const {
+  return options_.interpolated_hydro ? hydro_->interpolated(omega) : hydro_->horizontal(omega);
+}
+
+HydroSample EigenAnalysis::heave_at(double omega) const {
+  return options_.interpolated_hydro ? hydro_->interpolated(omega) : hydro_->heave(omega);
 }
 
 Eigen::MatrixXd EigenAnalysis::mass_matrix(double omega) const {
-  Eigen::MatrixXd m = structure_.mass + internal_.added_mass;
-  if (model_.has_sea()) m += external_->added_mass(omega);
+  Eigen::MatrixXd m = structure_.mass + hydro_->internal().added_mass;
+  if (model_.has_sea()) m += hydro_at(omega).A;
   return m;
 }
 
@@ -97,7 +104,7 @@ std::vector<Mode> EigenAnalysis::structural_modes(int count) const {
   std::vector<Mode> modes;
   // Start every mode from the matrices at the first mode's strip estimate; then iterate mode k on its
   // own sigma^2 (eq. 57 is nonlinear in sigma^2 through the external added mass).
-  const bool dependent = model_.has_sea() && external_->level() != HydroLevel::Strip;
+  const bool dependent = model_.has_sea() && hydro_->level() != HydroLevel::Strip;
   EigenPairs first = solve_symmetric_definite(structure_.stiffness, mass_matrix(1.0));
   modes.resize(static_cast<std::size_t>(std::max(count, 0)));
   run_independent(count, [&](int k) {
@@ -123,11 +130,11 @@ std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
     A.topLeftCorner(q, q) = structure_.stiffness;
     A.bottomRightCorner(qs, qs) = sloshing_.stiffness_diagonal().asDiagonal();
     B.topLeftCorner(q, q) = mass_matrix(omega);
-    B.bottomLeftCorner(qs, q) = internal_.coupling;
-    B.topRightCorner(q, qs) = internal_.coupling.transpose();
+    B.bottomLeftCorner(qs, q) = hydro_->internal().coupling;
+    B.topRightCorner(q, qs) = hydro_->internal().coupling.transpose();
     B.bottomRightCorner(qs, qs) = sloshing_.mass_diagonal().asDiagonal();
   };
-  const bool dependent = model_.has_sea() && external_->level() != HydroLevel::Strip;
+  const bool dependent = model_.has_sea() && hydro_->level() != HydroLevel::Strip;
   Eigen::MatrixXd A0, B0;
   assemble(1.0, A0, B0);
   EigenPairs first = solve_symmetric_definite(A0, B0);

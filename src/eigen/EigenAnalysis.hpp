@@ -11,6 +11,7 @@
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/ExternalWater.hpp"
 #include "hydro/HeaveRadiation.hpp"
+#include "hydro/HydroDatabase.hpp"
 #include "hydro/InternalLiquid.hpp"
 #include "model/Model.hpp"
 #include "sloshing/SloshingModes.hpp"
@@ -24,6 +25,9 @@ struct AnalysisOptions {
   int modes = 8;             // structural modes reported
   double tolerance = 1e-10;  // sigma^2 iteration: the period at the matrices of omega equals 2 pi / omega
   int max_iterations = 100;
+  /// The sigma^2 iterations read A(sigma) and A33(sigma) from the database's interpolation panels instead
+  /// of exact solves (sweeps and campaigns, whose samples' sigma^2 all differ; HydroDatabase.hpp).
+  bool interpolated_hydro = false;
 };
 
 struct Mode {
@@ -41,7 +45,10 @@ struct Mode {
 /// Everything the eigen-analysis has built, kept for the later stages (state space, output).
 class EigenAnalysis {
  public:
-  EigenAnalysis(const Model& model, AnalysisOptions options);
+  /// hydro: the model's frequency-domain database (HydroProblem.hpp, or read from a file/cache whose key
+  /// the caller checked); nullptr: a fresh one is made (panels on demand, not persisted).
+  EigenAnalysis(const Model& model, AnalysisOptions options,
+                std::shared_ptr<const HydroDatabase> hydro = nullptr);
   // geometry_ (and through it every stage built here) refers to model_: an EigenAnalysis stays where it
   // was built, so a copy or a move cannot leave it pointing at a moved-from model (issue 9, item 4).
   EigenAnalysis(const EigenAnalysis&) = delete;
@@ -53,11 +60,18 @@ class EigenAnalysis {
   const BeamBasis& basis() const { return basis_; }
   const SloshingModes& sloshing() const { return sloshing_; }
   const StructuralMatrices& structure() const { return structure_; }
-  const InternalLiquid& internal() const { return internal_; }
-  const ExternalWater& external() const { return *external_; }
-  /// The heave radiation problem (Trefftz level with sea water and elastic soil), else nullptr.
-  const HeaveRadiation* heave() const { return heave_.get(); }
+  const InternalLiquid& internal() const { return hydro_->internal(); }
+  /// The database's A(omega), B(omega) (it is an ExternalWater).
+  const ExternalWater& external() const { return *hydro_; }
+  /// Every frequency-domain coefficient (A, B, A33, B33, limits, internal liquid): its one owner.
+  const HydroDatabase& hydro() const { return *hydro_; }
+  std::shared_ptr<const HydroDatabase> hydro_shared() const { return hydro_; }
 
+  /// The database's coefficients at omega as the sigma^2 iterations read them (exact or interpolated,
+  /// AnalysisOptions::interpolated_hydro).
+  HydroSample hydro_at(double omega) const;
+  /// The same for the heave A33, B33 (the heave iteration of (40)).
+  HydroSample heave_at(double omega) const;
   /// M_B(sigma^2) = structural + internal + external added mass at omega.
   Eigen::MatrixXd mass_matrix(double omega) const;
 
@@ -82,9 +96,7 @@ class EigenAnalysis {
   BeamBasis basis_;
   SloshingModes sloshing_;
   StructuralMatrices structure_;
-  InternalLiquid internal_;
-  std::unique_ptr<ExternalWater> external_;
-  std::unique_ptr<HeaveRadiation> heave_;
+  std::shared_ptr<const HydroDatabase> hydro_;
 };
 
 }  // namespace monotower

@@ -11,6 +11,17 @@
 namespace monotower {
 
 HeavePeriod heave_period(const TowerGeometry& geometry, const HeaveOptions& options) {
+  if (!geometry.model().has_sea())
+    return heave_period(geometry, std::function<std::pair<double, double>(double)>{});
+  const HeaveRadiation heave(geometry, options);
+  return heave_period(geometry, [&](double w) {
+    const HeaveRadiationResult r = heave.radiation(w);
+    return std::make_pair(r.added_mass, r.damping);
+  });
+}
+
+HeavePeriod heave_period(const TowerGeometry& geometry,
+                         const std::function<std::pair<double, double>(double)>& coefficients) {
   const Model& m = geometry.model();
   HeavePeriod p;
   p.mass = m.top_body.mass + geometry.beam_mass() + geometry.liquid_mass();
@@ -42,14 +53,13 @@ HeavePeriod heave_period(const TowerGeometry& geometry, const HeaveOptions& opti
     p.damping = 0.0;
     return p;
   }
-  const HeaveRadiation heave(geometry, options);
   double T = p.dry_period;
   for (int it = 1; it <= 200; ++it) {
-    const HeaveRadiationResult r = heave.radiation(2.0 * kPi / T);
-    const double Tn = 2.0 * kPi * std::sqrt((p.mass + r.added_mass) / kv);  // (40) right side
+    const auto [a33, b33] = coefficients(2.0 * kPi / T);
+    const double Tn = 2.0 * kPi * std::sqrt((p.mass + a33) / kv);  // (40) right side
     p.iterations = it;
-    p.added_mass = r.added_mass;
-    p.damping = r.damping;
+    p.added_mass = a33;
+    p.damping = b33;
     const bool done = std::abs(Tn - T) < 1e-10 * Tn;
     T = Tn;
     if (done) {
@@ -64,16 +74,20 @@ HeavePeriod heave_period(const TowerGeometry& geometry, const HeaveOptions& opti
 
 HeaveCoefficients heave_coefficients(const EigenAnalysis& an, double omega) {
   HeaveCoefficients c;
-  if (const HeaveRadiation* h = an.heave()) {
-    const HeaveRadiationResult r = h->radiation(omega);
-    c.added_mass = r.added_mass;
-    c.damping = std::isfinite(omega) ? r.damping : 0.0;
+  if (an.hydro().has_heave()) {
+    const HydroSample s = an.hydro().interpolated(omega);
+    c.added_mass = s.a33;
+    c.damping = std::isfinite(omega) ? s.b33 : 0.0;
   }
   return c;
 }
 
 HeavePeriod heave_eigen(const EigenAnalysis& an) {
-  if (an.heave()) return heave_period(an.geometry(), HeaveOptions::from_model(an.model()));
+  if (an.hydro().has_heave())
+    return heave_period(an.geometry(), [&](double w) {
+      const HydroSample s = an.heave_at(w);
+      return std::make_pair(s.a33, s.b33);
+    });
   HeavePeriod p;
   if (an.structure().soil.rigid) {
     p.note = "rigid soil: no heave period";

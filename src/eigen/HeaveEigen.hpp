@@ -5,7 +5,9 @@
 // analysis' external level: "trefftz" uses HeaveRadiation (33)-(41); "strip" has no heave added mass or
 // damping (the strip model of the paper's reference [1] has none), so T_c0 = T0 there.
 #include <cmath>
+#include <functional>
 #include <string>
+#include <utility>
 
 #include "hydro/HeaveRadiation.hpp"
 
@@ -31,22 +33,21 @@ struct HeavePeriod {
 /// T0 and T_c0: iterates sigma^2 <- k_v / (M + A33(sigma)) from sigma0 until the period changes by less
 /// than 1e-10 relative (NumericalError after 200 iterations). No sea: A33 = 0 and T_c0 = T0.
 HeavePeriod heave_period(const TowerGeometry& geometry, const HeaveOptions& options);
+/// The same root of (40) with A33(omega), B33(omega) from `coefficients` (e.g. the HydroDatabase).
+HeavePeriod heave_period(const TowerGeometry& geometry,
+                         const std::function<std::pair<double, double>(double)>& coefficients);
 
 struct HeaveCoefficients {
   double added_mass = 0;  // A33, kg
   double damping = 0;     // B33, kg/s
 };
 
-/// A33(omega), B33(omega); omega = +inf gives A33(inf).
+/// A33(omega), B33(omega) at the analysis' external level (the database's interpolation panels: the
+/// retardation kernel reads many frequencies);
+/// omega = +inf gives A33(inf).
 HeaveCoefficients heave_coefficients(const EigenAnalysis& analysis, double omega);
 
-/// T0 and T_c0 of (40) at the analysis' external level.
-HeavePeriod heave_eigen(const EigenAnalysis& analysis);
-
-/// A33(omega), B33(omega) at the analysis' external level; omega = +inf gives A33(inf).
-HeaveCoefficients heave_coefficients(const EigenAnalysis& analysis, double omega);
-
-/// T0 and T_c0 of (40) at the analysis' external level.
+/// T0 and T_c0 of (40) at the analysis' external level (A33 from its hydrodynamic database).
 HeavePeriod heave_eigen(const EigenAnalysis& analysis);
 
 }  // namespace monotower

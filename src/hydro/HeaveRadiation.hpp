@@ -19,7 +19,9 @@
 // propagating term behaves like log(K r)): there is no heave A(0). Rigid soil: no heave period.
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <string>
+#include <utility>
 
 #include "geometry/TowerGeometry.hpp"
 #include "model/Model.hpp"

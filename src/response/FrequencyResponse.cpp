@@ -9,6 +9,7 @@
 #include "core/IndependentJobs.hpp"
 #include "hydro/ExternalTrefftz.hpp"
 #include "hydro/HeaveRadiation.hpp"
+#include "hydro/HydroFactory.hpp"
 #include "hydro/TrefftzExcitation.hpp"
 #include "loads/SectionLoads.hpp"
 #include "structure/FoundationImpedance.hpp"
@@ -23,10 +24,14 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   const Model& model = an.model();
   if (!model.has_sea())
     throw InputError(model.source_file, "environment.sea_depth", "0", "a wave response needs sea water");
-  const auto* external = dynamic_cast<const TrefftzExternal*>(&an.external());
-  if (external == nullptr)
+  // The Trefftz solver itself: the excitation needs the far field of each solve, which the hydro
+  // database does not hold (yet; issue 11), so the response solves afresh at its own frequencies.
+  if (an.external().level() != HydroLevel::Trefftz)
     throw InputError("--external", "external", name_of(an.external().level(), kHydroLevelNames),
                      "the wave response needs \"trefftz\" (radiation damping and excitation)");
+  const std::unique_ptr<ExternalWater> own_external =
+      make_external(an.geometry(), an.basis(), HydroLevel::Trefftz);
+  const auto* external = dynamic_cast<const TrefftzExternal*>(own_external.get());
   for (int k = 0; k < omega.size(); ++k)
     if (!(omega(k) > 0.0) || !std::isfinite(omega(k)))
       throw InputError("rao", "omega", std::to_string(omega(k)), "must be finite and > 0 rad/s");
@@ -54,13 +59,10 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   Eigen::VectorXd kappa(Qs);
   for (int k = 0; k < Qs; ++k) kappa(k) = sl.kappa(k);
 
-  // Heave: its own radiation problem (also for the X_3 column on rigid soil).
-  std::unique_ptr<HeaveRadiation> own_heave;
-  const HeaveRadiation* heave = an.heave();
-  if (heave == nullptr) {
-    own_heave = std::make_unique<HeaveRadiation>(an.geometry(), HeaveOptions::from_model(model));
-    heave = own_heave.get();
-  }
+  // Heave: its own radiation problem (its far field gives X_3, also on rigid soil; the database holds
+  // A33, B33 but not yet the excitation, issue 11).
+  const auto own_heave = std::make_unique<HeaveRadiation>(an.geometry(), HeaveOptions::from_model(model));
+  const HeaveRadiation* heave = own_heave.get();
   const double heave_mass = model.top_body.mass + an.geometry().beam_mass() + an.geometry().liquid_mass();
   const double kv = st.soil.rigid ? 0.0 : an.heave_stiffness();
 

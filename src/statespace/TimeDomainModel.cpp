@@ -83,7 +83,9 @@ void radiation_memory(const EigenAnalysis& an, const Scenario& sc, TimeDomainMod
   std::vector<BlockKernel> blocks;
   blocks.push_back(block_kernel(
       "horizontal",
-      [&](double w) -> Eigen::MatrixXd { return Phin.transpose() * an.external().damping(w) * Phin; }, sc));
+      // The kernel reads B on many frequencies: the database's interpolation panels (HydroDatabase.hpp).
+      [&](double w) -> Eigen::MatrixXd { return Phin.transpose() * an.hydro().interpolated(w).B * Phin; },
+      sc));
   td.kernel_omega = blocks.back().omega;
   if (td.heave)
     blocks.push_back(block_kernel(

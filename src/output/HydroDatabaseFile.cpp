@@ -1,0 +1,188 @@
+#include "output/HydroDatabaseFile.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/Errors.hpp"
+#include "hydro/HydroInputs.hpp"
+#include "output/Hdf5File.hpp"
+
+namespace monotower {
+namespace {
+constexpr const char* kFormat = "monotower hydro database 2";
+
+Eigen::RowVectorXd flat(const Eigen::MatrixXd& m) {
+  Eigen::RowVectorXd r(m.size());
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i * m.cols() + j) = m(i, j);
+  return r;
+}
+Eigen::MatrixXd unflat(const Eigen::MatrixXd& rows, Eigen::Index k, Eigen::Index q) {
+  Eigen::MatrixXd m(q, q);
+  for (Eigen::Index i = 0; i < q; ++i)
+    for (Eigen::Index j = 0; j < q; ++j) m(i, j) = rows(k, i * q + j);
+  return m;
+}
+}  // namespace
+
+void write_hydro_database(Hdf5File& f, const HydroDatabase& db) {
+  const std::vector<HydroPanel> panels = db.panels();
+  const std::vector<HydroSample> extra = db.exact_samples();
+  std::vector<const HydroSample*> all;
+  for (const auto& p : panels)
+    for (const auto& s : p.nodes) all.push_back(&s);
+  for (const auto& s : extra) all.push_back(&s);
+  const Eigen::Index q = db.limits().q;
+  Eigen::MatrixXd lohi(static_cast<Eigen::Index>(panels.size()), 3);
+  for (std::size_t i = 0; i < panels.size(); ++i)
+    lohi.row(static_cast<Eigen::Index>(i)) << panels[i].lo, panels[i].hi, double(panels[i].nodes.size());
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(all.size()), q * q), B(A.rows(), q * q);
+  std::vector<double> omega, a33, b33;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    // An exact sample without its horizontal part (only A33, B33 solved): NaN rows.
+    const bool h = all[k]->A.size() > 0;
+    A.row(static_cast<Eigen::Index>(k)) =
+        h ? flat(all[k]->A) : Eigen::RowVectorXd::Constant(q * q, std::numeric_limits<double>::quiet_NaN());
+    B.row(static_cast<Eigen::Index>(k)) =
+        h ? flat(all[k]->B) : Eigen::RowVectorXd::Constant(q * q, std::numeric_limits<double>::quiet_NaN());
+    omega.push_back(all[k]->omega);
+    a33.push_back(all[k]->a33);
+    b33.push_back(all[k]->b33);
+  }
+  const auto& L = db.limits();
+  const auto& o = db.options();
+  f.write("/database/panels", lohi, "rad/s, rad/s, 1",
+          "interpolation panels (lo, hi, n): n Chebyshev extreme points each");
+  f.write("/database/omega", omega, "rad/s", "node frequencies: panels in order, then the exact samples");
+  f.write("/database/added_mass", A, "kg", "A(omega) per node, Q x Q row-major in each row");
+  f.write("/database/damping", B, "kg/s", "B(omega) per node, Q x Q row-major in each row");
+  f.write("/database/heave_added_mass", a33, "kg", "A33(omega) per node");
+  f.write("/database/heave_damping", b33, "kg/s", "B33(omega) per node");
+  // The limits only once solved (an eigen-analysis needs none; a later run solves them when it does).
+  const bool limits = L.added_mass_zero.size() > 0 && L.added_mass_infinity.size() > 0;
+  f.attribute("/database", "limits", limits ? "true" : "false");
+  if (limits) {
+    f.write("/database/added_mass_zero", L.added_mass_zero, "kg", "A(0), rigid lid");
+    f.write("/database/added_mass_infinity", L.added_mass_infinity, "kg",
+            "A(inf), psi = 0 on the free surface");
+    f.write("/database/heave_added_mass_infinity", std::vector<double>{L.heave_added_mass_infinity}, "kg",
+            "A33(inf) (NaN: not solved)");
+  }
+  f.write("/database/internal/added_mass", L.internal.added_mass, "kg", "contained-liquid added mass A^int");
+  f.write("/database/internal/coupling", L.internal.coupling, "kg/m", "sloshing coupling D of (54), Q_s x Q");
+  f.attribute("/database", "format", kFormat);
+  f.attribute("/database", "q", double(L.q));
+  f.attribute("/database", "inputs", db.inputs());
+  f.attribute("/database", "content_key", db.key());
+  f.attribute("/database", "software_version", std::string(MONOTOWER_VERSION));
+  f.attribute("/database", "level", name_of(L.level, kHydroLevelNames));
+  f.attribute("/database", "internal_level", name_of(L.internal.level, kHydroLevelNames));
+  f.attribute("/database", "heave", L.heave ? "true" : "false");
+  f.attribute("/database", "frequency_dependent", L.frequency_dependent ? "true" : "false");
+  f.attribute("/database", "first_nodes", double(o.first_nodes));
+  f.attribute("/database", "max_nodes", double(o.max_nodes));
+  f.attribute("/database", "omega_min", o.omega_min);
+  f.attribute("/database", "octaves", double(o.octaves));
+  f.attribute("/database", "tol_added_mass", o.tol_added_mass);
+  f.attribute("/database", "tol_damping", o.tol_damping);
+  f.attribute("/database", "floor_damping", o.floor_damping);
+}
+
+std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, const std::string& expected,
+                                                   std::function<HydroDatabase::Solver()> make_solver) {
+  std::string inputs;
+  std::shared_ptr<HydroDatabase> db;
+  try {
+    Hdf5Reader r(path);
+    if (!r.exists("/database/panels") || r.attribute_string("/database", "format") != kFormat)
+      throw InputError(path, "/database", "missing or another format",
+                       std::string("need \"") + kFormat + "\"");
+    inputs = r.attribute_string("/database", "inputs");
+    if (inputs != expected) {
+      const std::string d = first_hydro_difference(inputs, expected);
+      throw InputError(
+          path, "hydro database", "content key " + hydro_content_key(inputs),
+          "computed for other inputs (the model needs " + hydro_content_key(expected) + "): " + d);
+    }
+    HydroLimits L;
+    if (!parse_name(r.attribute_string("/database", "level"), kHydroLevelNames, L.level))
+      throw InputError(path, "/database level", r.attribute_string("/database", "level"), "a hydro level");
+    L.heave = r.attribute_string("/database", "heave") == "true";
+    L.frequency_dependent = r.attribute_string("/database", "frequency_dependent") == "true";
+    if (r.attribute_string("/database", "limits") == "true") {
+      L.added_mass_zero = r.read_matrix("/database/added_mass_zero");
+      L.added_mass_infinity = r.read_matrix("/database/added_mass_infinity");
+      L.heave_added_mass_infinity = r.read("/database/heave_added_mass_infinity").at(0);
+    }
+    L.q = static_cast<int>(r.attribute_double("/database", "q"));
+    if (!parse_name(r.attribute_string("/database", "internal_level"), kHydroLevelNames, L.internal.level))
+      throw InputError(path, "/database internal_level", r.attribute_string("/database", "internal_level"),
+                       "a hydro level");
+    L.internal.added_mass = r.read_matrix("/database/internal/added_mass");
+    L.internal.coupling = r.read_matrix("/database/internal/coupling");
+    const Eigen::Index q = L.q;
+    if (!(q >= 0 && q <= 10000)) throw InputError(path, "/database q", std::to_string(q), "0 .. 10000");
+    if (L.internal.coupling.size() == 0) L.internal.coupling = Eigen::MatrixXd::Zero(0, q);
+    HydroDatabaseOptions o;
+    o.first_nodes = static_cast<int>(r.attribute_double("/database", "first_nodes"));
+    o.max_nodes = static_cast<int>(r.attribute_double("/database", "max_nodes"));
+    o.omega_min = r.attribute_double("/database", "omega_min");
+    o.octaves = static_cast<int>(r.attribute_double("/database", "octaves"));
+    o.tol_added_mass = r.attribute_double("/database", "tol_added_mass");
+    o.tol_damping = r.attribute_double("/database", "tol_damping");
+    o.floor_damping = r.attribute_double("/database", "floor_damping");
+    const Eigen::MatrixXd lohi = r.read_matrix("/database/panels");
+    const std::vector<double> omega = r.read("/database/omega");
+    const std::vector<double> a33 = r.read("/database/heave_added_mass"),
+                              b33 = r.read("/database/heave_damping");
+    Eigen::MatrixXd A, B;
+    if (!omega.empty()) {
+      A = r.read_matrix("/database/added_mass");
+      B = r.read_matrix("/database/damping");
+    }
+    const std::size_t P = lohi.size() ? static_cast<std::size_t>(lohi.rows()) : 0;
+    std::size_t in_panels = 0;
+    for (std::size_t i = 0; i < P; ++i) {
+      const double n = lohi.cols() == 3 ? lohi(static_cast<Eigen::Index>(i), 2) : -1;
+      if (!(n >= 3 && n <= 1025)) throw InputError(path, "/database/panels", "a node count", "3 .. 1025");
+      in_panels += static_cast<std::size_t>(n);
+    }
+    if (omega.size() < in_panels || a33.size() != omega.size() || b33.size() != omega.size() ||
+        (omega.size() && (A.rows() != static_cast<Eigen::Index>(omega.size()) || A.cols() != q * q ||
+                          B.rows() != A.rows() || B.cols() != A.cols())))
+      throw InputError(path, "/database", "inconsistent dataset sizes",
+                       "a file written by `monotower hydro`");
+    auto sample = [&](std::size_t k) {
+      HydroSample s;
+      s.omega = omega[k];
+      if (q > 0 && !std::isnan(A(static_cast<Eigen::Index>(k), 0))) {  // NaN: only heave was solved
+        s.A = unflat(A, static_cast<Eigen::Index>(k), q);
+        s.B = unflat(B, static_cast<Eigen::Index>(k), q);
+      }
+      s.a33 = a33[k];
+      s.b33 = b33[k];
+      return s;
+    };
+    std::vector<HydroPanel> panels(P);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < P; ++i) {
+      panels[i].lo = lohi(static_cast<Eigen::Index>(i), 0);
+      panels[i].hi = lohi(static_cast<Eigen::Index>(i), 1);
+      const auto n = static_cast<std::size_t>(lohi(static_cast<Eigen::Index>(i), 2));
+      for (std::size_t j = 0; j < n; ++j) panels[i].nodes.push_back(sample(k++));
+    }
+    std::vector<HydroSample> exact;
+    for (; k < omega.size(); ++k) exact.push_back(sample(k));
+    db = std::make_shared<HydroDatabase>(inputs, std::move(L), std::move(make_solver), o);
+    db->add(panels, exact);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path, "hydro database", "unreadable", e.what());
+  }
+  return db;
+}
+
+}  // namespace monotower
