@@ -107,6 +107,35 @@ TEST_CASE("frozen Draugen: CVODE tip history equals the modal superposition; ene
   }
 }
 
+// Tolerances that mean what they say (issue 10, item 5): with atol derived from rtol (the scenario's atol
+// set to 0, as when the key is absent), the global error of a 200-s frozen Draugen decay against the
+// modal superposition (independent of the integrators) falls as rtol falls, for each integrator, and at
+// rtol 1e-10 is below 1e-6 of the peak (README, "Exact propagator and tolerances": 1.9e-7 .. 5e-8 there).
+TEST_CASE("derived atol: the global error falls with rtol for BDF, Adams and IDA", "[draugen][tolerances]") {
+  auto rp = prepare({"simulation.radiation=\"frozen\"", "simulation.duration=200"});
+  Run& r = *rp;
+  std::vector<double> times;
+  for (int k = 0; k <= 4000; ++k) times.push_back(0.05 * k);
+  const auto exact = exact_tip(r.td, times);
+  for (Method m : {Method::CvodeBdf, Method::CvodeAdams, Method::Ida}) {
+    double previous = 1.0;
+    for (double rtol : {1e-6, 1e-8, 1e-10}) {
+      SimulationSettings sim = r.sc.simulation;
+      sim.rtol = rtol;
+      sim.atol = 0;  // derived
+      IntegratorSettings set = integrator_settings(sim, r.td);
+      set.method = m;
+      IntegrationResult res = integrate(r.td.system, r.td.q0, r.td.v0, set);
+      REQUIRE(res.ok);
+      const double err = rel_diff(tip_of(r.td, res), exact);
+      std::printf("derived atol, method %d, rtol %g: global error %.3g of the peak\n", int(m), rtol, err);
+      CHECK(err < previous);
+      previous = err;
+    }
+    CHECK(previous < 1e-6);
+  }
+}
+
 // CVODE BDF, CVODE Adams and IDA on the same 100-s frozen run agree within 1e-6 (issue 4), each
 // compared with the exact solution as well.
 TEST_CASE("CVODE BDF, Adams and IDA agree on a 100-s Draugen free decay", "[draugen][integrators]") {

@@ -11,7 +11,8 @@
    SciPy solve_ivp (Radau with jac = A, and DOP853) at rtol = 1e-8, atol = 1e-10 (as the scenario), and
    all of them measured against a matrix-exponential reference x(t_k) = expm(A t_k) x0 (scipy.linalg.expm,
    evaluated at every sample by repeated products with expm(A dt), checked against a direct expm at the
-   end): error = max |tip - tip_ref| / max |tip_ref|.
+   end): error = max |tip - tip_ref| / max |tip_ref|; the exact propagator (simulation.integrator =
+   "exact", issue 10) as a whole process against SciPy's integration time alone.
 Prints a table (Markdown) to stdout.
 """
 import argparse
@@ -130,18 +131,27 @@ def main():
         err = np.max(np.abs(tip2 - ref)) / scale
         fastest_matched[(integ, rtol)] = (solver, err)
         print(f"| monotower {integ}, atol {atol:g} | {rtol:g} | {solver:.2f} | {err:.2e} | |", flush=True)
-    for method in ("Radau", "DOP853"):
+    # The exact propagator (issue 10): its whole process (eigen, kernel and fit from the warm hydro
+    # database, e^{A dt}, output) against SciPy's integration alone.
+    out = os.path.join(tmp, "exact.h5")
+    wall_exact, _, _, t3, tip3 = simulate(a.binary, "state-space", a.scipy_duration, out,
+                                          ("--set", 'simulation.integrator="exact"'))
+    err_exact = np.max(np.abs(tip3 - ref)) / scale
+    print(f"| monotower exact (whole process) | - | {wall_exact:.2f} | {err_exact:.2e} | |", flush=True)
+    for method, rtol, atol in (("Radau", 1e-8, 1e-10), ("DOP853", 1e-8, 1e-10), ("DOP853", 1e-12, 1e-14)):
         kw = {"jac": A} if method == "Radau" else {}
         t0 = time.perf_counter()
         sol = scipy.integrate.solve_ivp(lambda _t, x: A @ x, (0.0, t[-1]), x0, method=method, t_eval=t,
-                                        rtol=1e-8, atol=1e-10, **kw)
+                                        rtol=rtol, atol=atol, **kw)
         wall = time.perf_counter() - t0
         tip = C @ sol.y
         err = np.max(np.abs(tip - ref)) / scale if sol.success and tip.shape == ref.shape else float("nan")
         # speed-up against the fastest monotower run at equal or better accuracy
         best = min((w for w, e in fastest_matched.values() if e <= err), default=None)
         ratio = f"{wall / best:.1f}x" if best else "no monotower run as accurate"
-        print(f"| SciPy {method}, atol 1e-10 | 1e-8 | {wall:.2f} | {err:.2e} | {ratio} |", flush=True)
+        if err_exact <= err:
+            ratio += f"; exact (whole process) {wall / wall_exact:.1f}x"
+        print(f"| SciPy {method}, atol {atol:g} | {rtol:g} | {wall:.2f} | {err:.2e} | {ratio} |", flush=True)
 
 
 if __name__ == "__main__":
