@@ -156,14 +156,18 @@ TEST_CASE("Wave synthesis: FFT sum equals the direct sum, Parseval and the spect
 TEST_CASE("Regular waves: steady state equals the transfer function, away from and at resonance",
           "[waves][cli]") {
   // verify --waves: amplitude 0.5 %, phase 1 deg (issue 11). Draugen Tc1 = 4.20 s (state-space radiation).
-  // The 10-s case with the strip producer, the resonant one with the Trefftz producer (the default).
-  using Case = std::tuple<std::string, std::string, std::string, std::string>;
-  for (const auto& [name, period, duration, producer] : std::vector<Case>{
-           {"regular-10s", "10.0", "400.0", "strip"}, {"regular-resonance", "4.2", "600.0", "trefftz"}}) {
+  // The 10-s case with the strip producer, the resonant one with the Trefftz producer (the default), and
+  // the 10-s one through the exact propagator (the force linear between its grid samples).
+  using Case = std::tuple<std::string, std::string, std::string, std::string, std::string>;
+  for (const auto& [name, period, duration, producer, integrator] :
+       std::vector<Case>{{"regular-10s", "10.0", "400.0", "strip", "cvode-bdf"},
+                         {"regular-resonance", "4.2", "600.0", "trefftz", "cvode-bdf"},
+                         {"regular-exact", "10.0", "400.0", "trefftz", "exact"}}) {
     const fs::path p = scenario(name, "draugen-regular-wave.toml",
                                 {{"period = 10.0 ", "period = " + period + " "},
                                  {"duration = 800.0 ", "duration = " + duration + " "},
-                                 {"excitation = \"trefftz\"", "excitation = \"" + producer + "\""}});
+                                 {"excitation = \"trefftz\"", "excitation = \"" + producer + "\""},
+                                 {"integrator = \"cvode-bdf\"", "integrator = \"" + integrator + "\""}});
     const cli_run::Run sim = cli_run::run("simulate", p);
     INFO(sim.err);
     REQUIRE(sim.code == 0);
@@ -271,7 +275,7 @@ TEST_CASE("Irregular waves: response std and Welch spectrum against |H|^2 S", "[
   CHECK(v.out.find("Welch") != std::string::npos);
 }
 
-TEST_CASE("Wave bad input: exit 2 and one line; breaking waves warn", "[waves][input]") {
+TEST_CASE("Wave bad input: exit 2 and one line, breaking waves warn", "[waves][input]") {
   using cli_run::check_bad_input;
   auto bad = [](const std::string& name, const std::string& base,
                 const std::vector<std::pair<std::string, std::string>>& e,

@@ -78,7 +78,7 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
     const ExcitationCoefficients x = waves::wave_excitation_table(wave_plan, an.geometry(), an.basis());
     wave_excitation = waves::excitation_at_components(wave_plan, x);
     wave_history = std::make_shared<const waves::WaveHistory>(waves::synthesise(wave_plan, x));
-    add_wave_force(td, wave_history);
+    add_wave_force(td, wave_history, sc.simulation.integrator == IntegratorKind::Exact);
     for (const auto& n : wave_plan.notes) std::cerr << "waves: " << n << "\n";
   }
 

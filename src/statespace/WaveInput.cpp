@@ -3,6 +3,7 @@
 
 #include <complex>
 
+#include "timedomain/LoadSignal.hpp"
 #include "timedomain/RadiationStateSpace.hpp"
 #include "timedomain/RetardationKernel.hpp"
 
@@ -17,13 +18,24 @@ Eigen::MatrixXd wave_input_matrix(const TimeDomainModel& td) {
   return fw;
 }
 
-void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history) {
+void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
+                    bool piecewise_linear) {
   const Eigen::MatrixXd fw = wave_input_matrix(td);
   const Eigen::Index n = fw.rows(), p = td.system.F.cols();
   Eigen::MatrixXd f(n, p + fw.cols());
   if (p > 0) f.leftCols(p) = td.system.F;
   f.rightCols(fw.cols()) = fw;
   td.system.F = f;
+  if (piecewise_linear) {
+    std::vector<double> t(static_cast<std::size_t>(history->samples()));
+    for (Eigen::Index n = 0; n < history->samples(); ++n) t[static_cast<std::size_t>(n)] = history->time(n);
+    for (Eigen::Index k = 0; k < fw.cols(); ++k) {
+      const Eigen::VectorXd row = history->force.row(k).transpose();
+      td.system.u.push_back(
+          LoadSignal::piecewise_linear(t, std::vector<double>(row.data(), row.data() + row.size())));
+    }
+    return;
+  }
   for (Eigen::Index k = 0; k < fw.cols(); ++k)
     td.system.u.push_back([history, k](double t) { return history->at(k, t); });
 }

@@ -24,8 +24,11 @@ namespace monotower {
 /// F_w, n x (Q + 1) (zero heave column when the run has no heave DOF).
 Eigen::MatrixXd wave_input_matrix(const TimeDomainModel& td);
 
-/// Appends F_w and the Q + 1 interpolated force histories to td.system.
-void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history);
+/// Appends F_w and the Q + 1 force histories to td.system: the C1 Catmull-Rom cubic through the grid
+/// samples for CVODE/IDA (a general callable), or, with `piecewise_linear` (the exact propagator), exact
+/// LoadSignal pieces linear between the same samples.
+void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
+                    bool piecewise_linear = false);
 
 /// q(omega_j) per unit wave amplitude for each row j of `excitation` (X at omega_j, Q + 1 columns):
 /// returns n x omega.size() complex DOF amplitudes.
