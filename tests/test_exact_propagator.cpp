@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "core/Errors.hpp"
+#include "support/HistoryError.hpp"
 #include "support/ModalReference.hpp"
 #include "timedomain/ExactPropagator.hpp"
 #include "timedomain/LinearIntegrator.hpp"
@@ -22,18 +23,6 @@ using namespace monotower;
 using namespace monotower::testing;
 
 namespace {
-
-/// max_t |q - q_ref|_inf / max_t |q_ref|_inf over the samples.
-template <class Ref>
-double relative_error(const std::vector<Sample>& samples, const Ref& ref) {
-  double num = 0.0, den = 0.0;
-  for (const auto& s : samples) {
-    const VectorXd r = ref(s.t);
-    num = std::max(num, (s.q - r).cwiseAbs().maxCoeff());
-    den = std::max(den, r.cwiseAbs().maxCoeff());
-  }
-  return num / den;
-}
 
 IntegratorSettings exact_settings(double duration, double dt) {
   IntegratorSettings o;
@@ -62,19 +51,18 @@ TEST_CASE("exact propagator: undamped free decay equals the modal solution to 1e
   REQUIRE(r.ok);
   REQUIRE(r.samples.size() == 2001);
   CHECK(r.stats.matrix_exponentials == 1);
-  const double err = relative_error(r.samples, [&](double t) { return ref.q(t); });
+  const double err = history_error(r.samples, [&](double t) { return ref.q(t); });
   INFO("relative error " << err);
   CHECK(err < 1e-12);
 }
 
 TEST_CASE("exact propagator: damped system under a switched-on sinusoid equals the modal solution",
           "[exact]") {
-  const ModalSystem s = make_system({4.0, 1.7, 0.6, 0.25}, 99u);
-  const double ra = 0.05, rb = 0.002, Om = 2.7;
-  const VectorXd q0 = (VectorXd(4) << 0.3, -0.1, 0.2, 0.05).finished();
-  const VectorXd v0 = (VectorXd(4) << -0.5, 0.2, 0.1, 1.0).finished();
-  const VectorXd F = (VectorXd(4) << 1.0, 0.5, -0.8, 0.3).finished();
-  const ModalReference ref(s, q0, v0, ra, rb, F, Om);
+  const DampedForcedCase c;
+  const ModalSystem& s = c.s;
+  const double ra = c.ra, rb = c.rb, Om = c.Om;
+  const VectorXd &q0 = c.q0, &v0 = c.v0, &F = c.F;
+  const ModalReference ref = c.reference();
   LinearSystem sys;
   sys.M = s.M;
   sys.K = s.K;
@@ -83,7 +71,7 @@ TEST_CASE("exact propagator: damped system under a switched-on sinusoid equals t
   sys.u = {LoadSignal::pieces({{0.0, 1e9, 0, 0, 1.0, 0}}, Om)};  // sin(Om t) from t = 0
   const IntegrationResult r = integrate(sys, q0, v0, exact_settings(60.0, 0.01));
   REQUIRE(r.ok);
-  const double err = relative_error(r.samples, [&](double t) { return ref.q(t); });
+  const double err = history_error(r.samples, [&](double t) { return ref.q(t); });
   INFO("relative error " << err);
   CHECK(err < 1e-12);
   // The sample's load and acceleration are those of the ODE at t.
@@ -108,7 +96,7 @@ TEST_CASE("exact propagator: rectangular pulse between samples and a ramp, Duham
   };
   IntegrationResult r = integrate(sys, zero, zero, exact_settings(5.0, 0.1));
   REQUIRE(r.ok);
-  double err = relative_error(r.samples, pulse);
+  double err = history_error(r.samples, pulse);
   INFO("pulse relative error " << err);
   CHECK(err < 1e-12);
   CHECK(r.stats.steps == 50 + 2);  // one break at each end of the pulse
@@ -118,8 +106,8 @@ TEST_CASE("exact propagator: rectangular pulse between samples and a ramp, Duham
   sys.u = {LoadSignal::piecewise_linear({0.0, 4.0, 10.0}, {0.0, 4.0 * c, 10.0 * c})};
   r = integrate(sys, zero, zero, exact_settings(9.95, 0.05));
   REQUIRE(r.ok);
-  err = relative_error(r.samples,
-                       [&](double t) { return VectorXd::Constant(1, c / k * (t - std::sin(w * t) / w)); });
+  err = history_error(r.samples,
+                      [&](double t) { return VectorXd::Constant(1, c / k * (t - std::sin(w * t) / w)); });
   INFO("ramp relative error " << err);
   CHECK(err < 1e-12);
 }

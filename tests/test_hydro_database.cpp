@@ -99,3 +99,25 @@ TEST_CASE("hydro database: content key follows the hydro inputs only", "[hydro-d
             .rfind("environment.sea_depth", 0) == 0);
   CHECK(key(a) != hydro_content_key(hydro_inputs_of(a, HydroLevel::Strip, kT)));
 }
+
+// Issue 10: results with the database's panels (as sweeps and campaigns read them) equal those with
+// exact solves to 1e-8 relative on every period (structural (57) and coupled (58), Draugen).
+TEST_CASE("hydro database: interpolated and exact sigma^2 iterations give the same periods",
+          "[hydro-database]") {
+  const Model m = model("draugen");
+  AnalysisOptions o;
+  o.external = o.internal = kT;
+  const EigenAnalysis exact(m, o);
+  o.interpolated_hydro = true;
+  const EigenAnalysis interp(m, o);
+  double worst = 0;
+  for (int k = 0; k < 2; ++k) {
+    const auto a = k == 0 ? exact.structural_modes(8) : exact.coupled_modes(8);
+    const auto b = k == 0 ? interp.structural_modes(8) : interp.coupled_modes(8);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      worst = std::max(worst, std::abs(a[i].period / b[i].period - 1));
+  }
+  INFO("worst relative period difference " << worst);
+  CHECK(worst < 1e-8);
+}

@@ -13,6 +13,7 @@
 
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
+#include "support/HistoryError.hpp"
 #include "support/ModalReference.hpp"
 #include "timedomain/EnergyBalance.hpp"
 #include "timedomain/LinearIntegrator.hpp"
@@ -26,18 +27,6 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-
-/// max_t |q - q_ref|_inf / max_t |q_ref|_inf over the samples.
-template <class Ref>
-double history_error(const std::vector<Sample>& samples, const Ref& ref) {
-  double num = 0.0, den = 0.0;
-  for (const auto& s : samples) {
-    const VectorXd r = ref(s.t);
-    num = std::max(num, (s.q - r).cwiseAbs().maxCoeff());
-    den = std::max(den, r.cwiseAbs().maxCoeff());
-  }
-  return num / den;
-}
 
 double history_difference(const std::vector<Sample>& a, const std::vector<Sample>& b) {
   REQUIRE(a.size() == b.size());
@@ -253,12 +242,11 @@ TEST_CASE("energy drift of the undamped system over 1000 s", "[integrator][energ
 // T + V + D = E0 + W from the samples (dt 1 ms, trapezoid): relative residual < 1e-5.
 TEST_CASE("Rayleigh-damped forced system matches the exact solution; energy balance closes", "[integrator]") {
   constexpr double kRelTol = 1e-6, kBalanceTol = 1e-5;
-  const ModalSystem s = make_system({4.0, 1.7, 0.6, 0.25}, 99u);
-  const double ra = 0.05, rb = 0.002, Om = 2.7;
-  const VectorXd q0 = (VectorXd(4) << 0.3, -0.1, 0.2, 0.05).finished();
-  const VectorXd v0 = (VectorXd(4) << -0.5, 0.2, 0.1, 1.0).finished();
-  const VectorXd F = (VectorXd(4) << 1.0, 0.5, -0.8, 0.3).finished();
-  const ModalReference ref(s, q0, v0, ra, rb, F, Om);
+  const DampedForcedCase c;
+  const ModalSystem& s = c.s;
+  const double ra = c.ra, rb = c.rb, Om = c.Om;
+  const VectorXd &q0 = c.q0, &v0 = c.v0, &F = c.F;
+  const ModalReference ref = c.reference();
   LinearSystem sys;
   sys.M = s.M;
   sys.K = s.K;

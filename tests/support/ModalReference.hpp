@@ -70,24 +70,29 @@ struct ModalReference {
     e = dec * (A * c + B * sn) + ep;
     ed = dec * (-z * w * (A * c + B * sn) + wd * (-A * sn + B * c)) + epd;
   }
-  VectorXd q(double t) const {
+  VectorXd q(double t) const { return physical(t, false); }
+  VectorXd qd(double t) const { return physical(t, true); }
+  /// Phi eta(t), or Phi eta'(t).
+  VectorXd physical(double t, bool derivative) const {
     VectorXd eta(s.w.size());
     double e, ed;
     for (Eigen::Index k = 0; k < eta.size(); ++k) {
       mode(k, t, e, ed);
-      eta(k) = e;
+      eta(k) = derivative ? ed : e;
     }
     return s.Phi * eta;
   }
-  VectorXd qd(double t) const {
-    VectorXd eta(s.w.size());
-    double e, ed;
-    for (Eigen::Index k = 0; k < eta.size(); ++k) {
-      mode(k, t, e, ed);
-      eta(k) = ed;
-    }
-    return s.Phi * eta;
-  }
+};
+
+/// The Rayleigh-damped, harmonically forced 4-DOF case the integrator tests share: periods 4, 1.7, 0.6,
+/// 0.25 s (seed 99), C = ra M + rb K, load F sin(Om t), and its initial state.
+struct DampedForcedCase {
+  ModalSystem s = make_system({4.0, 1.7, 0.6, 0.25}, 99u);
+  double ra = 0.05, rb = 0.002, Om = 2.7;
+  VectorXd q0 = (VectorXd(4) << 0.3, -0.1, 0.2, 0.05).finished();
+  VectorXd v0 = (VectorXd(4) << -0.5, 0.2, 0.1, 1.0).finished();
+  VectorXd F = (VectorXd(4) << 1.0, 0.5, -0.8, 0.3).finished();
+  ModalReference reference() const { return ModalReference(s, q0, v0, ra, rb, F, Om); }
 };
 
 }  // namespace monotower::testing
