@@ -229,9 +229,13 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer fu
     const Eigen::Vector3d c = n.ldlt().solve(rhs);
     return std::complex<double>(c(0) / a, c(1) / a);  // Re{z e^{-i w t}} = Re z cos + Im z sin
   };
+  // rao on a copy of the model: cli_run writes MODEL.out / MODEL.err beside its input.
   const fs::path csv = cli_run::work_dir("test_waves_files") / "rao-10s.csv";
+  const fs::path model = cli_run::work_dir("test_waves_files") / "draugen.toml";
+  fs::copy_file(fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml", model,
+                fs::copy_options::overwrite_existing);
   const cli_run::Run rao = cli_run::run(
-      "rao", fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml",
+      "rao", model,
       {"--omega-from", std::to_string(w), "--omega-to", "1.0", "--count", "1", "-o", csv.string()});
   INFO(rao.err);
   REQUIRE(rao.code == 0);
