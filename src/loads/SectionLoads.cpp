@@ -1,6 +1,11 @@
 // Base reactions and the structural bending moment (SectionLoads.hpp).
 #include "loads/SectionLoads.hpp"
 
+#include <string>
+
+#include "core/Errors.hpp"
+#include "core/Quadrature.hpp"
+
 namespace monotower {
 namespace {
 using cd = std::complex<double>;
@@ -17,6 +22,61 @@ BaseReaction base_reaction(const BeamBasis& basis, const SoilSprings& soil, cons
   r.shear = (soil.horizontal - iw * dashpots[0]) * w0;  // eq. (3), k2, and c_x d/dt
   r.moment = (soil.rocking - iw * dashpots[1]) * t0;    // k4 and c_r d/dt
   return r;
+}
+
+double lowest_dry_section(const TowerGeometry& geometry) {
+  const Model& m = geometry.model();
+  double z = m.has_sea() ? m.environment.sea_depth : 0.0;
+  if (m.has_liquid()) z = std::max(z, m.tower.inner_liquid_level);
+  return z;
+}
+
+SectionLoad section_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
+                               const Eigen::VectorXcd& b, double omega, double z, cd tip_force) {
+  const Model& m = geometry.model();
+  const double L = m.tower.length, dry = lowest_dry_section(geometry);
+  if (!(z >= dry && z <= L))
+    throw InputError(m.source_file, "section height", std::to_string(z),
+                     "equilibrium section loads need dry sections, " + std::to_string(dry) +
+                         " <= z <= L = " + std::to_string(L) +
+                         " m (the hydrodynamic loads above a wet section are not built yet)");
+  const double w2 = omega * omega, g = m.environment.gravity;
+  const double sign = m.physics.axial_sign == AxialSign::Paper ? 1.0 : -1.0;  // errata 1, as (56a)
+  const auto& d = m.discretisation;
+  // The rule of assemble_structure on [z, L] (at z = 0 the same nodes): the integrals over the part above.
+  const QuadratureRule rule =
+      composite_gauss(z, L, geometry.breakpoints(), d.quadrature_points, d.quadrature_max_piece);
+  Eigen::VectorXd v, d1, d2;
+  cd inertia_v = 0.0, inertia_m = 0.0, gravity_m = 0.0;
+  for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+    const double zeta = rule.nodes[k], wk = rule.weights[k];
+    basis.evaluate_all(zeta, v, d1, d2);
+    const cd w = v.cast<cd>().dot(b), wp = d1.cast<cd>().dot(b);
+    const double mass = geometry.mass_per_length(zeta);
+    inertia_v += wk * mass * w;                                                          // M[T_V, w]
+    inertia_m += wk * mass * (zeta - z) * w;                                             // M[T_M, w]
+    if (m.physics.rotary_inertia) inertia_m += wk * geometry.rotary_inertia(zeta) * wp;  // T_M' = 1
+    gravity_m += wk * sign * geometry.axial_force(zeta) * wp;                            // G[T_M, w], N term
+  }
+  for (const auto& p : m.tower.point_masses) {
+    if (!(p.z > z)) continue;  // the part above z holds the point masses at z_p > z
+    basis.evaluate_all(p.z, v, d1, d2);
+    const cd w = v.cast<cd>().dot(b), wp = d1.cast<cd>().dot(b);
+    inertia_v += p.mass * w;
+    inertia_m += p.mass * (p.z - z) * w + p.inertia * wp;
+  }
+  const auto& tb = m.top_body;
+  basis.evaluate_all(L, v, d1, d2);
+  const cd wL = v.cast<cd>().dot(b), wpL = d1.cast<cd>().dot(b);
+  // (56b) top-body terms with T(L) = 1, T'(L) = 0 (T_V) and T(L) = L - z, T'(L) = 1 (T_M)
+  inertia_v += tb.mass * (wL + tb.centre_of_gravity * wpL);
+  inertia_m +=
+      tb.mass * (L - z) * wL + tb.mass * tb.centre_of_gravity * (wL + (L - z) * wpL) + tb.inertia * wpL;
+  gravity_m -= tb.centre_of_gravity * tb.mass * g * wpL;  // -z_Cp M_p g T'(L) w'(L)   (56a)
+  SectionLoad out;
+  out.shear = w2 * inertia_v + tip_force;
+  out.moment = w2 * inertia_m - gravity_m + tip_force * (L - z);
+  return out;
 }
 
 cd bending_moment(const TowerGeometry& geometry, const BeamBasis& basis, const Eigen::VectorXcd& weights,

@@ -28,6 +28,28 @@ struct BaseReaction {
 BaseReaction base_reaction(const BeamBasis& basis, const SoilSprings& soil, const Eigen::Vector3d& dashpots,
                            const Eigen::VectorXcd& weights, double omega);
 
+/// Shear force and bending moment at a section z by equilibrium of the part above it (issue 11 item 2,
+/// so far for the dry part of the tower): with the time factor e^{-i omega t}, the loads on zeta > z are
+/// the structural inertia omega^2 m w (and, with physics.rotary_inertia, omega^2 rho I w'), the point masses
+/// above z, the top body (M_p, z_Cp, I_p11 as in (56b)), gravity through the N and z_Cp M_p g terms of (56a)
+/// and a horizontal tip force P. They are the virtual work of those loads on two test fields, the
+/// translation T_V = H(zeta - z) and the rotation T_M = (zeta - z) H(zeta - z) of the part above, written
+/// with the integrands of assemble_structure restricted to zeta > z (T_V' = 0: the shear is the horizontal
+/// resultant, without the N w' tilt of the axial force):
+///   V(z) = omega^2 M[T_V, w] + P,   M(z) = omega^2 M[T_M, w] - G[T_M, w] + P (L - z).
+/// At z = 0 on elastic soil T_V = xi_1 and T_M = L xi_2, so V(0), M(0) are the rows of the equations of
+/// motion and equal the soil reactions k2 W(0), k4 W'(0). Hydrodynamic loads above z are not included, so
+/// this throws InputError unless the sea surface and the contained liquid lie at or below z.
+struct SectionLoad {
+  std::complex<double> shear;   // N (N/m per unit wave amplitude)
+  std::complex<double> moment;  // N m, about the section point (z, w(z))
+};
+SectionLoad section_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
+                               const Eigen::VectorXcd& weights, double omega, double z,
+                               std::complex<double> tip_force = 0.0);
+/// The lowest section for section_load_above: max(sea depth, inner liquid level) (0 on a dry tower).
+double lowest_dry_section(const TowerGeometry& geometry);
+
 /// E I W''(z) at z (right limit at the basis joints h1, l2), N m.
 std::complex<double> bending_moment(const TowerGeometry& geometry, const BeamBasis& basis,
                                     const Eigen::VectorXcd& weights, double z);
