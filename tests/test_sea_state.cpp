@@ -80,10 +80,10 @@ TEST_CASE("rao --sea-state: the file's spectra and statistics, bad input",
   cli_run::fs::copy_file(cli_run::fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml", model,
                          cli_run::fs::copy_options::overwrite_existing);
   const std::string out = (dir / "sea.h5").string();
-  const cli_run::Run r =
-      cli_run::run("rao", model,
-                   {"--omega-from", "0.1", "--omega-to", "2.5", "--count", "60", "--sea-state",
-                    "jonswap:hs=12,tp=14,gamma=3.3", "--duration", "3600", "-o", out});
+  const cli_run::Run r = cli_run::run("rao", model,
+                                      {"--omega-from", "0.1", "--omega-to", "2.5", "--count", "60",
+                                       "--sea-state", "jonswap:hs=12,tp=14,gamma=3.3", "--duration", "3600",
+                                       "--height", "100", "--height", "260", "-o", out});
   INFO(r.out << r.err);
   REQUIRE(r.code == 0);
   CHECK(r.out.find("4 sqrt(m0)") != std::string::npos);
@@ -110,6 +110,14 @@ TEST_CASE("rao --sea-state: the file's spectra and statistics, bad input",
   CHECK(f.read("/sea_state/base_shear/std")[0] == Approx(std::sqrt(v0)).epsilon(1e-10));
   CHECK(f.units("/sea_state/tip/spectrum") == "(m)^2 s/rad");
   CHECK(f.units("/sea_state/base_shear/most_probable_maximum") == "N");
+  // Section loads by equilibrium exist at the dry height (z = 260 m, above the sea and the contained liquid
+  // at 250 m) only: the wet 100-m column is NaN, and no sea-state channel is made of it.
+  const Eigen::MatrixXd sm = f.read_matrix("/loads/section_moment_real");
+  REQUIRE(sm.cols() == 2);
+  CHECK(std::isnan(sm(0, 0)));
+  CHECK(std::isfinite(sm(0, 1)));
+  CHECK(f.units("/sea_state/section_moment_z260/std") == "N m");
+  CHECK(!f.exists("/sea_state/section_moment_z100/std"));
 
   using cli_run::check_bad_input;
   const std::vector<std::string> g = {"--omega-from", "0.1", "--omega-to", "2", "--count", "5"};

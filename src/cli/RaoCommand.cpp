@@ -59,6 +59,17 @@ std::vector<SeaStateChannel> sea_state_channels(const FrequencyResponse& r,
                  "N m",
                  r.bending_moment.col(static_cast<int>(h)),
                  {}});
+  for (std::size_t h = 0; h < heights.size(); ++h)
+    if (heights[h] >= r.lowest_dry_section) {
+      c.push_back({fmt::format("section_shear_z{:g}", heights[h]),
+                   "N",
+                   r.section_shear.col(static_cast<int>(h)),
+                   {}});
+      c.push_back({fmt::format("section_moment_z{:g}", heights[h]),
+                   "N m",
+                   r.section_moment.col(static_cast<int>(h)),
+                   {}});
+    }
   return c;
 }
 
@@ -135,6 +146,11 @@ int run_rao(const RaoArgs& a) {
         "base_shear_im_N,moment_re_Nm,moment_im_Nm,wall_elevation_re_m,wall_elevation_im_m,heave_re_m,"
         "heave_im_m";
     for (double z : a.heights) s += fmt::format(",moment_z{0:g}_re_Nm,moment_z{0:g}_im_Nm", z);
+    for (double z : a.heights)
+      s += fmt::format(
+          ",section_shear_z{0:g}_re_N,section_shear_z{0:g}_im_N,section_moment_z{0:g}_re_Nm,"
+          "section_moment_z{0:g}_im_Nm",
+          z);
     if (!channels.empty()) s += ",wave_spectrum_m2s";
     for (const auto& c : channels) s += ",S_" + c.name;
     s += "\n";
@@ -148,6 +164,10 @@ int run_rao(const RaoArgs& a) {
           r.wall_elevation(k).imag(), r.heave(k).real(), r.heave(k).imag());
       for (int h = 0; h < r.bending_moment.cols(); ++h)
         s += fmt::format(",{:.10g},{:.10g}", r.bending_moment(k, h).real(), r.bending_moment(k, h).imag());
+      for (int h = 0; h < r.section_shear.cols(); ++h)
+        s += fmt::format(",{:.10g},{:.10g},{:.10g},{:.10g}", r.section_shear(k, h).real(),
+                         r.section_shear(k, h).imag(), r.section_moment(k, h).real(),
+                         r.section_moment(k, h).imag());
       if (!channels.empty()) s += fmt::format(",{:.10g}", S(k));
       for (const auto& c : channels) s += fmt::format(",{:.10g}", c.stats.spectrum(k));
       s += "\n";
@@ -193,6 +213,13 @@ int run_rao(const RaoArgs& a) {
       f.write("/loads/bending_moment_real", r.bending_moment.real(), "N m/m",
               "Re E I W''(z), count x heights (structural Ritz moment, README \"Section loads\")");
       f.write("/loads/bending_moment_imag", r.bending_moment.imag(), "N m/m", "Im E I W''(z)");
+      f.write("/loads/section_shear_real", r.section_shear.real(), "N/m",
+              "Re shear by equilibrium of the part above z, count x heights (NaN below the dry limit)");
+      f.write("/loads/section_shear_imag", r.section_shear.imag(), "N/m", "Im section shear");
+      f.write("/loads/section_moment_real", r.section_moment.real(), "N m/m",
+              "Re bending moment by equilibrium of the part above z (NaN below the dry limit)");
+      f.write("/loads/section_moment_imag", r.section_moment.imag(), "N m/m", "Im section moment");
+      f.attribute("/loads/section_shear_real", "lowest_dry_section_m", r.lowest_dry_section);
     }
     f.write("/excitation/horizontal_real", r.excitation.horizontal.real(), "N/m",
             "Re X_k(omega), count x Q (Haskind relation, generalised: basis weights in m)");
@@ -255,7 +282,10 @@ void register_rao(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_option("--omega-to", args->to, "last angular frequency, rad/s");
   cmd->add_option("--count", args->count, "number of frequencies")->check(CLI::Range(1, 100000));
   cmd->add_option("-o,--output", args->output, "output file, .h5 or .csv");
-  cmd->add_option("--height", args->heights, "bending moment E I W''(z) at this height, m (repeatable)");
+  cmd->add_option(
+      "--height", args->heights,
+      "section loads at this height, m (repeatable): E I W''(z), and shear and moment by equilibrium "
+      "of the part above at dry heights");
   cmd->add_flag("--soil-dashpots", args->dashpots, "include the foundation dashpots (SoilSprings.hpp)");
   cmd->add_option("--sea-state", args->sea_state,
                   "response spectra and statistics in a sea: jonswap:hs=H,tp=T[,gamma=G] | "

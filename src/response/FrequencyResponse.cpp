@@ -78,6 +78,10 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   out.weights.resize(N, Q);
   out.sloshing.resize(N, Qs);
   out.bending_moment.resize(N, static_cast<int>(options.heights.size()));
+  out.lowest_dry_section = lowest_dry_section(an.geometry());
+  const cd nan(std::nan(""), std::nan(""));
+  out.section_shear = Eigen::MatrixXcd::Constant(N, static_cast<int>(options.heights.size()), nan);
+  out.section_moment = out.section_shear;
   for (Eigen::VectorXcd* v :
        {&out.tip, &out.tip_acceleration, &out.wall_elevation, &out.heave, &out.base_shear,
         &out.overturning_moment, &out.base_shear_equilibrium, &out.overturning_moment_equilibrium})
@@ -109,9 +113,15 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
     out.sloshing.row(k) = beta.transpose();
     out.tip(k) = tipr.cast<cd>().dot(b);
     out.tip_acceleration(k) = -w2 * out.tip(k);
-    for (std::size_t h = 0; h < options.heights.size(); ++h)
+    for (std::size_t h = 0; h < options.heights.size(); ++h) {
       out.bending_moment(k, static_cast<int>(h)) =
           bending_moment(an.geometry(), basis, b, options.heights[h]);
+      if (options.heights[h] >= out.lowest_dry_section) {
+        const SectionLoad sl = section_load_above(an.geometry(), basis, b, w, options.heights[h]);
+        out.section_shear(k, static_cast<int>(h)) = sl.shear;
+        out.section_moment(k, static_cast<int>(h)) = sl.moment;
+      }
+    }
     out.wall_elevation(k) = kappa.cast<cd>().dot(beta);  // f_k(r0) = 1 (SloshingModes.hpp)
 
     const HeaveRadiationResult hr = heave->radiation(w);
