@@ -107,6 +107,25 @@ TEST_CASE("frozen Draugen: CVODE tip history equals the modal superposition; ene
   }
 }
 
+// Issue 10: a run whose retardation kernel reads the hydro database's interpolation panels gives the
+// same time history as one whose kernel reads exact solves, to 1e-7 of the peak (300 s of a Draugen
+// free decay with the direct convolution, heave included through a vertical pulse).
+TEST_CASE("kernel from the hydro database's panels equals the kernel from exact solves",
+          "[draugen][hydro-database]") {
+  const std::vector<std::string> sets = {"simulation.radiation=\"convolution\"", "simulation.duration=300"};
+  auto a = scenario_run::prepare(kFreeDecay, sets, false);
+  auto b = scenario_run::prepare(kFreeDecay, sets, true);
+  const IntegrationResult ra =
+      integrate(a->td.system, a->td.q0, a->td.v0, settings(a->sc, a->td, Method::CvodeBdf));
+  const IntegrationResult rb =
+      integrate(b->td.system, b->td.q0, b->td.v0, settings(b->sc, b->td, Method::CvodeBdf));
+  REQUIRE(ra.ok);
+  REQUIRE(rb.ok);
+  const double d = rel_diff(tip_of(a->td, ra), tip_of(b->td, rb));
+  std::printf("kernel from panels vs exact solves: max|dtip|/max|tip| = %.3g over 300 s\n", d);
+  CHECK(d < 1e-7);
+}
+
 // Tolerances that mean what they say (issue 10, item 5): with atol derived from rtol (the scenario's atol
 // set to 0, as when the key is absent), the global error of a 200-s frozen Draugen decay against the
 // modal superposition (independent of the integrators) falls as rtol falls, for each integrator, and at

@@ -63,6 +63,10 @@ HydroSample EigenAnalysis::hydro_at(double omega) const {
   return options_.interpolated_hydro ? hydro_->interpolated(omega) : hydro_->horizontal(omega);
 }
 
+HydroSample EigenAnalysis::kernel_at(double omega) const {
+  return options_.exact_kernel ? hydro_->sample(omega) : hydro_->interpolated(omega);
+}
+
 HydroSample EigenAnalysis::heave_at(double omega) const {
   return options_.interpolated_hydro ? hydro_->interpolated(omega) : hydro_->heave(omega);
 }

@@ -28,6 +28,9 @@ struct AnalysisOptions {
   /// The sigma^2 iterations read A(sigma) and A33(sigma) from the database's interpolation panels instead
   /// of exact solves (sweeps and campaigns, whose samples' sigma^2 all differ; HydroDatabase.hpp).
   bool interpolated_hydro = false;
+  /// The retardation kernel reads B(omega), B33(omega) from exact solves instead of the panels (slower;
+  /// the tests compare the two time histories).
+  bool exact_kernel = false;
 };
 
 struct Mode {
@@ -72,6 +75,8 @@ class EigenAnalysis {
   HydroSample hydro_at(double omega) const;
   /// The same for the heave A33, B33 (the heave iteration of (40)).
   HydroSample heave_at(double omega) const;
+  /// The coefficients the retardation kernel reads at omega: the panels (or exact, exact_kernel).
+  HydroSample kernel_at(double omega) const;
   /// M_B(sigma^2) = structural + internal + external added mass at omega.
   Eigen::MatrixXd mass_matrix(double omega) const;
 

@@ -75,7 +75,7 @@ HeavePeriod heave_period(const TowerGeometry& geometry,
 HeaveCoefficients heave_coefficients(const EigenAnalysis& an, double omega) {
   HeaveCoefficients c;
   if (an.hydro().has_heave()) {
-    const HydroSample s = an.hydro().interpolated(omega);
+    const HydroSample s = an.kernel_at(omega);
     c.added_mass = s.a33;
     c.damping = std::isfinite(omega) ? s.b33 : 0.0;
   }

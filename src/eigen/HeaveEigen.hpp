@@ -42,8 +42,8 @@ struct HeaveCoefficients {
   double damping = 0;     // B33, kg/s
 };
 
-/// A33(omega), B33(omega) at the analysis' external level (the database's interpolation panels: the
-/// retardation kernel reads many frequencies);
+/// A33(omega), B33(omega) at the analysis' external level as the retardation kernel reads them
+/// (EigenAnalysis::kernel_at: the database's panels unless AnalysisOptions::exact_kernel);
 /// omega = +inf gives A33(inf).
 HeaveCoefficients heave_coefficients(const EigenAnalysis& analysis, double omega);
 

@@ -83,9 +83,8 @@ void radiation_memory(const EigenAnalysis& an, const Scenario& sc, TimeDomainMod
   std::vector<BlockKernel> blocks;
   blocks.push_back(block_kernel(
       "horizontal",
-      // The kernel reads B on many frequencies: the database's interpolation panels (HydroDatabase.hpp).
-      [&](double w) -> Eigen::MatrixXd { return Phin.transpose() * an.hydro().interpolated(w).B * Phin; },
-      sc));
+      // The kernel reads B on many frequencies: the database's interpolation panels (kernel_at).
+      [&](double w) -> Eigen::MatrixXd { return Phin.transpose() * an.kernel_at(w).B * Phin; }, sc));
   td.kernel_omega = blocks.back().omega;
   if (td.heave)
     blocks.push_back(block_kernel(

@@ -20,8 +20,10 @@ struct Run {
   monotower::TimeDomainModel td;
 };
 
-/// The scenario with --set style overrides, analysed at the Trefftz level.
-inline std::unique_ptr<Run> prepare(const std::string& scenario, const std::vector<std::string>& sets) {
+/// The scenario with --set style overrides, analysed at the Trefftz level (exact_kernel: the kernel from
+/// exact solves instead of the hydro database's panels).
+inline std::unique_ptr<Run> prepare(const std::string& scenario, const std::vector<std::string>& sets,
+                                    bool exact_kernel = false) {
   std::vector<monotower::Override> o;
   for (const auto& s : sets) o.push_back(monotower::parse_override(s));
   auto r = std::make_unique<Run>();
@@ -29,6 +31,7 @@ inline std::unique_ptr<Run> prepare(const std::string& scenario, const std::vect
   monotower::AnalysisOptions opt;
   opt.external = monotower::HydroLevel::Trefftz;
   opt.internal = monotower::HydroLevel::Trefftz;
+  opt.exact_kernel = exact_kernel;
   r->an = std::make_unique<monotower::EigenAnalysis>(r->sc.model, opt);
   r->td = monotower::build_time_domain(*r->an, r->sc);
   return r;
