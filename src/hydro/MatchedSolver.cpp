@@ -267,13 +267,17 @@ MatchedSolver::Result MatchedSolver::solve(const WallData& wall, int modes,
   Vec wt(Ntw), st(Ntw), ptw(Ntw), pntw(Ntw);
   {
     Vec Y(NII), F(NII), dF(NII), G(NII), dG(NII), dYv(NII);
+    double last_Re = std::numeric_limits<double>::quiet_NaN();
     for (int p = 0; p < Ntw; ++p) {
       const double z = tw.nodes[static_cast<std::size_t>(p)], Re = geometry_.outer_radius(z);
       const double Rp = geometry_.outer_slope(z);
       wt(p) = tw.weights[static_cast<std::size_t>(p)] * Re;
       st(p) = std::sqrt(1.0 + Rp * Rp);
       layer_.vertical(z - l2_, Y.data(), dYv.data());
-      layer_radial(Re, F.data(), dF.data(), G.data(), dG.data());
+      // The radial factors depend on r only: a cylindrical stretch of the wall reuses them (Bessel
+      // functions are most of a solve's cost).
+      if (Re != last_Re) layer_radial(Re, F.data(), dF.data(), G.data(), dG.data());
+      last_Re = Re;
       Yt.row(p) = Y.transpose();
       VtF.row(p) = Y.cwiseProduct(F).transpose();
       VtG.row(p) = Y.cwiseProduct(G).transpose();

@@ -3,6 +3,8 @@
 // e^-x I(x) and e^x K(x) so that no ratio overflows.
 #include "hydro/ScaledBessel.hpp"
 
+#include <math.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -198,8 +200,10 @@ void bessel_i01_scaled(double x, double& i0e, double& i1e) {
 }
 
 void hankel_pair(int m, double x, std::complex<double>& h, std::complex<double>& hd) {
-  const std::complex<double> h0(std::cyl_bessel_j(0.0, x), std::cyl_neumann(0.0, x));
-  const std::complex<double> h1(std::cyl_bessel_j(1.0, x), std::cyl_neumann(1.0, x));
+  // glibc's j0, j1, y0, y1 (POSIX <math.h>; a few ulp, glibc manual "Errors in Math Functions"): the
+  // general-order std::cyl_bessel_j / cyl_neumann cost ~5x more and were a fifth of a Trefftz solve.
+  const std::complex<double> h0(::j0(x), ::y0(x));
+  const std::complex<double> h1(::j1(x), ::y1(x));
   if (m == 0) {
     h = h0;
     hd = -h1;
