@@ -10,11 +10,13 @@ if(REFERENCE_SOURCES)
 endif()
 # CTest labels (issue 9): `quick` for the inner loop (the whole quick set runs in well under 30 s on an
 # idle core: `ctest --test-dir build -L quick` or `ctest --preset quick`), `slow` for the executables that
-# run whole simulations, convergence studies or process kills (measured with ctest on this machine,
-# README "Tests"). A new test is quick unless listed here.
-set(MONOTOWER_SLOW_TESTS test_answers test_bad_scenarios test_eigen_convergence test_external_trefftz
-    test_hermite_trefftz test_paper_tables test_period_convergence test_radiation_coupling test_scenarios
-    test_temporary_files test_timedomain test_verify)
+# run whole simulations, convergence studies or process kills. Measured (issue 9): the executables whose
+# tests took more than 3 s in all in a full `ctest -j2` run on this machine (2026-12-18, load ~5; the
+# per-test times of its console output summed per executable) are slow, as are the Python checks; the
+# quick set then sums to ~25 s of test time. A new test is quick unless listed here.
+set(MONOTOWER_SLOW_TESTS test_answers test_bad_scenarios test_campaign test_external_trefftz
+    test_hermite_trefftz test_hydro_database test_import test_period_convergence test_radiation_coupling
+    test_reference_hydro test_stepped_towers test_structure test_timedomain test_verify test_waves)
 set(MONOTOWER_TEST_CACHE ${CMAKE_BINARY_DIR}/test-hydro-cache)
 add_test(NAME hydro_cache_reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${MONOTOWER_TEST_CACHE})
 set_tests_properties(hydro_cache_reset PROPERTIES FIXTURES_SETUP hydro_cache LABELS quick)
