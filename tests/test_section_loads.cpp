@@ -53,13 +53,14 @@ TEST_CASE("Section loads by equilibrium: at the base they equal the soil reactio
       REQUIRE(lowest_dry_section(*s->geometry) == 0.0);
       const SectionLoad base = section_load_above(*s->geometry, *s->basis, s->b, omega, 0.0, P);
       const BaseReaction soil = base_reaction(*s->basis, s->st.soil, Eigen::Vector3d::Zero(), s->b, omega);
-      INFO("omega " << omega << " rotary " << rotary << " V " << base.shear << " soil " << soil.shear
-                    << " M " << base.moment << " soil " << soil.moment);
+      INFO("omega " << omega << " rotary " << rotary << " V " << base.shear << " soil " << soil.shear << " M "
+                    << base.moment << " soil " << soil.moment);
       CHECK(std::abs(base.shear - soil.shear) < 1e-9 * std::abs(soil.shear));
       CHECK(std::abs(base.moment - soil.moment) < 1e-9 * std::abs(soil.moment));
       // Static: the shear is the tip force all along the shaft (no inertia), to rounding.
       if (omega == 0.0)
-        CHECK(std::abs(section_load_above(*s->geometry, *s->basis, s->b, 0.0, 150.0, P).shear - P) < 1e-9 * P);
+        CHECK(std::abs(section_load_above(*s->geometry, *s->basis, s->b, 0.0, 150.0, P).shear - P) <
+              1e-9 * P);
     }
 }
 
