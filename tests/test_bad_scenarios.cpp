@@ -110,14 +110,11 @@ TEST_CASE("bad scenarios give exit code 2 and a one-line message", "[scenario][i
     check_bad("unknown_integrator", replaced(base, "\"cvode-bdf\"", "\"rk4\""),
               {"simulation.integrator", "rk4", "cvode-bdf", "cvode-adams", "ida"});
   }
-  SECTION("the exact propagator with a convolution, and with waves (issue 10)") {
+  SECTION("the exact propagator with a convolution (issue 10)") {
+    // (waves with the exact propagator are accepted since issue 11: tests/test_waves.cpp runs one)
     check_refused_early("exact_convolution",
                         replaced(replaced(base, "\"cvode-bdf\"", "\"exact\""), "\"none\"", "\"convolution\""),
                         {"simulation.integrator", "exact", "convolution"});
-    check_refused_early("exact_waves",
-                        replaced(base, "\"cvode-bdf\"", "\"exact\"") +
-                            "[waves]\nkind = \"regular\"\nheight = 2.0\nperiod = 10.0\n",
-                        {"simulation.integrator", "exact", "waves"});
   }
   SECTION("a load above the tower top") {
     check_bad("load_above_top", replaced(base, "z = 200.0", "z = 400.0"), {"load[0].z", "400", "length"});

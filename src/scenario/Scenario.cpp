@@ -194,11 +194,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
         path, "simulation.integrator", "\"exact\"",
         "needs a linear time-invariant run: simulation.radiation = \"state-space\", \"frozen\" or "
         "\"none\" (a convolution has no finite state), not \"convolution\"");
-  // The wave force is a general load history on its fine grid, which the exact propagator does not
-  // take yet (README, "Exact propagator"): refused here, before the heavy work.
-  if (sim.integrator == IntegratorKind::Exact && s.waves.kind != WaveKind::None)
-    throw InputError(path, "simulation.integrator", "\"exact\"",
-                     "does not take [waves] yet: use \"cvode-bdf\", \"cvode-adams\" or \"ida\"");
+  // [waves] with the exact propagator: the wave force is handed over as exact pieces, linear between the
+  // samples of its fine grid (statespace/WaveInput, add_wave_force).
   sim.frozen_omega = r.number_or("simulation.frozen_omega", sim.frozen_omega, Rule::NonNegative);
   sim.mode_cutoff_period =
       r.number_or("simulation.mode_cutoff_period", sim.mode_cutoff_period, Rule::Positive);
