@@ -39,7 +39,10 @@ foreach(src ${TEST_SOURCES})
   # A private hydro cache (issue 10): tests never read or fill the user's ~/.cache/monotower; it is
   # emptied at the start of every ctest run (fixture hydro_cache), so no entry outlives the build it
   # came from.
-  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES TIMEOUT 600 LABELS ${label}
+  # --warn NoTests: a test whose name CTest mangles (a ';' in a TEST_CASE name once split names, so their
+  # pieces matched nothing and "passed") fails instead of passing without running.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} EXTRA_ARGS --warn NoTests
+    PROPERTIES TIMEOUT 600 LABELS ${label}
     ENVIRONMENT "MONOTOWER_CACHE=${MONOTOWER_TEST_CACHE}" FIXTURES_REQUIRED hydro_cache)
 endforeach()
 # Python checks of output files (Debian's python3-h5py), run by CTest.

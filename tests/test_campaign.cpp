@@ -305,7 +305,10 @@ TEST_CASE("campaign CLI: -j, shards + merge, MPI ranks and resume give the seria
       WARN("MPI not built (CMake found no MPI) or no mpirun: the two-rank run is skipped");
       return;
     }
-    const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -np 2 '" +
+    // ASAN_OPTIONS: in a sanitizer build, LeakSanitizer reports OpenMPI's own allocations at exit (its
+    // plugins, strdup in libopen-pal: ~120 kB, none from monotower) and aborts the ranks; leaks of our code
+    // are checked by every other test. No effect on an ordinary build.
+    const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -np 2 '" +
                             std::string(MONOTOWER_BINARY) + "' campaign '" + file.string() + "' -q -o '" +
                             (dir / "mpi.h5").string() + "' > '" + (dir / "mpi.log").string() + "' 2>&1";
     const int status = std::system(cmd.c_str());

@@ -406,7 +406,7 @@ TEST_CASE("Heave: stepped cylinder against eigenfunction matching", "[trefftz][h
   }
 }
 
-TEST_CASE("Heave: uniform cylinder has no heave added mass; near- and far-field B33",
+TEST_CASE("Heave: uniform cylinder has no heave added mass, near- and far-field B33",
           "[trefftz][hydro][heave]") {
   // A vertical wall moving vertically displaces no water: A33 = B33 = 0 exactly (data 0 everywhere).
   // Draugen at T = 10 s: B33 from the pressure integral and from the energy flux agree to 1 % (measured

@@ -206,7 +206,7 @@ TEST_CASE("hydro-profile: strip theory is the slender limit of the exact solutio
   }
 }
 
-TEST_CASE("hydro-profile: Draugen runs; bad input exits 2 with a message", "[hydro]") {
+TEST_CASE("hydro-profile: Draugen runs, bad input exits 2 with a message", "[hydro]") {
   const auto dir = scratch();
   const std::string csv = (dir / "draugen.csv").string();
   const std::string draugen = std::string(MONOTOWER_SOURCE_DIR) + "/models/draugen.toml";

@@ -79,7 +79,7 @@ TEST_CASE("Qualitative findings: T1 falls as G_s grows, grows with M_p, z_Cp and
   CHECK(first_period(kDraugen, {{"top_body.radius_of_gyration", "35.0"}}) > base);
 }
 
-TEST_CASE("Draugen: the caisson moves as a rigid body; its Young's modulus barely moves the periods",
+TEST_CASE("Draugen: the caisson moves as a rigid body, its Young's modulus barely moves the periods",
           "[paper]") {
   EigenAnalysis an(load_model(kDraugen), trefftz());
   const auto modes = an.structural_modes(2);

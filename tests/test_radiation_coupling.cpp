@@ -80,7 +80,7 @@ double energy(const TimeDomainModel& td, const Sample& s) {
 // energy drift < 1e-6 relative over 1000 s (issue 4: the undamped system conserves T + V exactly).
 // Reduced model: the modes above 0.2 s (the default; the cut-off test below bounds the effect). CVODE
 // Adams: BDF's numerical dissipation at rtol 1e-10 is itself ~1e-6 per 1000 s (measured 1.0e-6).
-TEST_CASE("frozen Draugen: CVODE tip history equals the modal superposition; energy conserved",
+TEST_CASE("frozen Draugen: CVODE tip history equals the modal superposition, energy conserved",
           "[draugen][exact]") {
   // "none" (no external water: lighter, shorter periods, a full modal M) needs rtol 1e-11 for the same
   // figures; at 1e-10 it gives 1.2e-6 and 2.4e-6 (measured).
@@ -213,7 +213,7 @@ TEST_CASE("two mode cut-offs give the same tip response", "[draugen][cutoff]") {
 // never exceeds its initial value, the radiated (+ dissipated by C) work stays >= 0, and kinetic +
 // potential + radiated stays constant within 1e-4 (issue 4), at rtol 1e-10 (BDF at 1e-8 loses 2.5e-4 of
 // E0 to its own numerical dissipation in 300 s, measured with the strip level, i.e. without radiation).
-TEST_CASE("convolution and state-space radiation agree on 300 s of Draugen; energy balance",
+TEST_CASE("convolution and state-space radiation agree on 300 s of Draugen, energy balance",
           "[draugen][radiation]") {
   std::vector<double> tip[2];
   const char* kinds[2] = {"convolution", "state-space"};

@@ -240,7 +240,7 @@ TEST_CASE("energy drift of the undamped system over 1000 s", "[integrator][energ
 // and a harmonic load F sin(Om t), Om = 2.7 rad/s (transient + steady state per mode).
 // Tolerance: max|dq|/max|q| < 1e-6 (BDF, Adams + Newton, IDA; rtol 1e-10, 40 s). Energy balance
 // T + V + D = E0 + W from the samples (dt 1 ms, trapezoid): relative residual < 1e-5.
-TEST_CASE("Rayleigh-damped forced system matches the exact solution; energy balance closes", "[integrator]") {
+TEST_CASE("Rayleigh-damped forced system matches the exact solution, energy balance closes", "[integrator]") {
   constexpr double kRelTol = 1e-6, kBalanceTol = 1e-5;
   const DampedForcedCase c;
   const ModalSystem& s = c.s;
@@ -296,7 +296,7 @@ TEST_CASE("Rayleigh-damped forced system matches the exact solution; energy bala
 // ~2e-5); truncation ratios < 1e-3; interpolation between samples (kernel error + cubic
 // interpolation error ~(w dt)^4 / 24 = 1e-7) within 5e-5; Kramers-Kronig
 // A(w) - A(inf) within 2 % of max|A - A(inf)|, B(w) round trip within 1e-3 of max|B|.
-TEST_CASE("retardation kernel of an analytic damped-mode pair; Kramers-Kronig round trip", "[kernel]") {
+TEST_CASE("retardation kernel of an analytic damped-mode pair, Kramers-Kronig round trip", "[kernel]") {
   constexpr double kKernelTol = 1e-4, kAddedMassTol = 0.02, kDampingTol = 1e-3, kInterpTol = 5e-5;
   const auto kp = analytic_kernel_from_damping();
   const RetardationKernel& k = *kp;

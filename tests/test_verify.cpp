@@ -154,7 +154,7 @@ void check_mode_against_direct(const std::string& file, int k) {
 // Reference: closed form, x = cos(2 pi t / 4.2 + 0.3) + 0.5 cos(2 pi t / 3.9 + 0.3), 600 s at 0.05 s
 // (the pair 7.7 % apart, 11 bins); the direct periods are exact. Both modes pass with the pencil on
 // them to 1e-6 (its noise-free accuracy, tests/test_spectral.cpp) and the FFT within a quarter bin.
-TEST_CASE("verify_record: exact direct periods pass; a missing expected mode fails", "[verify]") {
+TEST_CASE("verify_record: exact direct periods pass, a missing expected mode fails", "[verify]") {
   const std::vector<double> t = times(600.0, 0.05);
   const std::vector<double> x = sum_of_cosines(t, {4.2, 3.9}, {1.0, 0.5});
   const std::vector<DirectMode> direct = {
