@@ -20,6 +20,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const fs::path kExamples = fs::path(MONOTOWER_SOURCE_DIR) / "models" / "import-examples";
 
+// A copy of an example in the test's build directory: the runner writes FILE.out and FILE.err beside its
+// input, which must not land in the source tree.
+fs::path example_copy(const std::string& name) {
+  const fs::path to = cli_run::work_dir("test_import") / name;
+  fs::copy_file(kExamples / name, to, fs::copy_options::overwrite_existing);
+  return to;
+}
+
 // The tube the examples were written from, at station fraction f.
 struct Station {
   double m, ei, rot;
@@ -62,13 +70,14 @@ std::vector<double> model_periods(const Model& m) {
 
 TEST_CASE("import bmodes: the section table and the periods of the example tower", "[import]") {
   const fs::path out = cli_run::work_dir("test_import") / "bmodes.toml";
-  const auto r = cli_run::run("import bmodes", kExamples / "tower-bmodes.dat", {"--length", "80", "-o", out});
+  const auto r =
+      cli_run::run("import bmodes", example_copy("tower-bmodes.dat"), {"--length", "80", "-o", out});
   INFO(r.err);
   REQUIRE(r.code == 0);
   const Model m = load_model(out.string());
   const auto& s = m.tower.sections;
   REQUIRE(s.z.size() == 6);
-  CHECK(s.interpolation == "linear");
+  CHECK(s.interpolation == SectionInterpolation::Linear);
   for (std::size_t i = 0; i < 6; ++i) {
     const Station t = tube(0.2 * static_cast<double>(i));
     CHECK(std::abs(s.z[i] - 16.0 * static_cast<double>(i)) < 1e-9);
@@ -85,7 +94,7 @@ TEST_CASE("import bmodes: the section table and the periods of the example tower
 
 TEST_CASE("import elastodyn with the main file: length, adjustment factor and tower-top mass", "[import]") {
   const fs::path out = cli_run::work_dir("test_import") / "elastodyn.toml";
-  const auto r = cli_run::run("import elastodyn", kExamples / "tower-elastodyn.dat",
+  const auto r = cli_run::run("import elastodyn", example_copy("tower-elastodyn.dat"),
                               {"--main", (kExamples / "main-elastodyn.dat").string(), "-o", out});
   INFO(r.err);
   REQUIRE(r.code == 0);

@@ -32,7 +32,7 @@ void legendre(int k, double a, double& p, double& dp, double& ddp) {
 
 BeamBasis::BeamBasis(const Model& model)
     : L_(model.tower.length), l2_(model.tower.caisson_height), h1_(model.tower.shaft_bottom) {
-  if (model.discretisation.basis == "elements") {
+  if (model.discretisation.basis == BasisKind::Elements) {
     build_elements(model);
     return;
   }

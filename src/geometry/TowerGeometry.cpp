@@ -116,7 +116,7 @@ TowerGeometry::TowerGeometry(const Model& model) : model_(model) {
   // splits where the basis' second derivative jumps (a Gauss piece across an element end loses the
   // spectral accuracy: measured 1e-5 on T1 at 30 m elements, README "A basis that converges on steps").
   const double hmax = model.discretisation.element_max_length;
-  if (model.discretisation.basis == "elements" && hmax > 0) {
+  if (model.discretisation.basis == BasisKind::Elements && hmax > 0) {
     std::vector<double> cut{breaks_.front()};
     for (std::size_t i = 1; i < breaks_.size(); ++i) {
       const double a = breaks_[i - 1], b = breaks_[i];
@@ -155,7 +155,7 @@ double TowerGeometry::table_value(const std::vector<double>& c, double z) const 
   const auto& zs = s.z;
   std::size_t i = 0;  // the last station with zs[i] <= z, below the top one
   while (i + 2 < zs.size() && zs[i + 1] <= z) ++i;
-  if (s.interpolation == "stepwise") return c[i];
+  if (s.interpolation == SectionInterpolation::Stepwise) return c[i];
   const double h = zs[i + 1] - zs[i];
   if (h <= 0) return c[i + 1];
   const double x = std::min(std::max((z - zs[i]) / h, 0.0), 1.0);

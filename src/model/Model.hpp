@@ -36,11 +36,18 @@ struct PointMass {
 
 /// [tower.sections]: the structural properties at stations, overriding rho_b S_b, E I (and rho_b I) of the
 /// tube; the profile still defines the wetted surface and the shaft. A repeated z marks a jump.
+/// How a section table's properties vary between stations: "linear" (BModes' and ElastoDyn's convention)
+/// or "stepwise" (station i holds up to station i + 1).
+enum class SectionInterpolation { Linear, Stepwise };
+inline constexpr NameTable<SectionInterpolation, 2> kSectionInterpolationNames{
+    {{SectionInterpolation::Linear, "linear"}, {SectionInterpolation::Stepwise, "stepwise"}}};
+
 struct SectionTable {
   bool present = false;
-  std::string interpolation = "linear";  // "linear" between stations | "stepwise" (station i holds up to i+1)
-  std::vector<double> z;                 // m, ascending, from 0 to L
-  std::vector<double> mass_per_length;   // m(z), kg/m
+  SectionInterpolation interpolation = SectionInterpolation::Linear;
+  std::string file;       // the CSV file the table was read from, as resolved ("": the model file's arrays)
+  std::vector<double> z;  // m, ascending, from 0 to L
+  std::vector<double> mass_per_length;    // m(z), kg/m
   std::vector<double> bending_stiffness;  // EI(z), N m^2
   std::vector<double> rotary_inertia;     // rho I(z), kg m (empty: m(z) (R_e^2 + R_i^2) / 4 of the tube)
 };
@@ -73,6 +80,11 @@ struct TopBody {
   double inertia = 0.0;            // I_p11 about the tower-top point (eq. 4), kg m^2
 };
 
+/// discretisation.basis: "paper", the global sets (59)-(62); "elements", C1 elements split at every breakpoint.
+enum class BasisKind { Paper, Elements };
+inline constexpr NameTable<BasisKind, 2> kBasisNames{
+    {{BasisKind::Paper, "paper"}, {BasisKind::Elements, "elements"}}};
+
 struct Discretisation {
   int beam_functions[3] = {14, 4, 3};  // n1, n2, n3: sets (59), (60), (61)
   int internal_trefftz = 40;           // q1
@@ -83,7 +95,7 @@ struct Discretisation {
   double quadrature_max_piece = 10.0;  // m
   /// "paper": the global sets (59)-(62) split at h1 and l2; "elements": C1 hierarchical elements split at
   /// every breakpoint of the geometry (BeamBasis.hpp).
-  std::string basis = "paper";
+  BasisKind basis = BasisKind::Paper;
   int element_degree = 7;           // polynomial degree p >= 3 on each element
   double element_max_length = 0.0;  // m; longer elements are cut into equal parts (0: no limit)
 };

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 #include "model/TomlAccess.hpp"
 #include "model/TowerSections.hpp"
 
@@ -45,6 +46,7 @@ const std::set<std::string>& model_schema() {
       "tower.point_mass[].inertia",
       "tower.sections",
       "tower.sections.interpolation",
+      "tower.sections.file",
       "tower.sections.z",
       "tower.sections.mass_per_length",
       "tower.sections.bending_stiffness",
@@ -81,11 +83,28 @@ const std::set<std::string>& model_schema() {
   return keys;
 }
 
-std::string fmt_num(double v) {
+// The model's TOML after overrides, as echoed into outputs: self-contained, so a section table read from a
+// file is written inline (its z, m, EI and rho I columns; the outer diameter, checked equal to the profile's,
+// is dropped), after a comment naming the file.
+std::string echoed_text(toml::table& root, const SectionTable& sections) {
+  std::string head;
+  if (!sections.file.empty()) {
+    toml::table& s = *root["tower"]["sections"].as_table();
+    s.erase("file");
+    const auto put = [&](const char* key, const std::vector<double>& v) {
+      toml::array a;
+      for (double x : v) a.push_back(x);
+      s.insert_or_assign(key, std::move(a));
+    };
+    put("z", sections.z);
+    put("mass_per_length", sections.mass_per_length);
+    put("bending_stiffness", sections.bending_stiffness);
+    if (!sections.rotary_inertia.empty()) put("rotary_inertia", sections.rotary_inertia);
+    head = "# [tower.sections] read from " + sections.file + "\n";
+  }
   std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
+  s << root;
+  return head + s.str();
 }
 
 }  // namespace
@@ -115,11 +134,6 @@ Model load_model_text(const std::string& text, const std::string& label,
   TomlReader r(root, label);
   Model m;
   m.source_file = label;
-  {
-    std::ostringstream s;
-    s << root;
-    m.source_text = s.str();
-  }
   m.name = r.string("name");
 
   // [environment]
@@ -138,16 +152,16 @@ Model load_model_text(const std::string& text, const std::string& label,
   t.smoothing = r.number_or("tower.smoothing", 0.0, Rule::NonNegative);
   const double L = t.length, l2 = t.caisson_height, h1 = t.shaft_bottom;
   if (!(l2 < L))
-    throw InputError(label, "tower.caisson_height", fmt_num(l2),
-                     "must lie below the tower top tower.length = " + fmt_num(L));
+    throw InputError(label, "tower.caisson_height", number_text(l2),
+                     "must lie below the tower top tower.length = " + number_text(L));
   if (!(h1 < l2))
-    throw InputError(label, "tower.shaft_bottom", fmt_num(h1),
-                     "must lie below tower.caisson_height = " + fmt_num(l2) +
+    throw InputError(label, "tower.shaft_bottom", number_text(h1),
+                     "must lie below tower.caisson_height = " + number_text(l2) +
                          " (0 < h1 < l2: the shaft continues into the caisson)");
   if (t.inner_liquid_level < h1 || t.inner_liquid_level >= L)
-    throw InputError(label, "tower.inner_liquid_level", fmt_num(t.inner_liquid_level),
-                     "the inner free surface must lie in [shaft_bottom, length) = [" + fmt_num(h1) + ", " +
-                         fmt_num(L) + ")");
+    throw InputError(label, "tower.inner_liquid_level", number_text(t.inner_liquid_level),
+                     "the inner free surface must lie in [shaft_bottom, length) = [" + number_text(h1) +
+                         ", " + number_text(L) + ")");
 
   // tower.profile = [[z, R_e, R_i], ...]
   const toml::array* prof = r.array("tower.profile");
@@ -165,38 +179,38 @@ Model load_model_text(const std::string& text, const std::string& label,
       *slots[k] = *v;
     }
     if (p.outer_radius <= 0)
-      throw InputError(label, key + ".outer_radius", fmt_num(p.outer_radius), "must be > 0 m");
+      throw InputError(label, key + ".outer_radius", number_text(p.outer_radius), "must be > 0 m");
     if (p.inner_radius < 0)
-      throw InputError(label, key + ".inner_radius", fmt_num(p.inner_radius), "must be >= 0 m");
+      throw InputError(label, key + ".inner_radius", number_text(p.inner_radius), "must be >= 0 m");
     if (!(p.inner_radius < p.outer_radius))
-      throw InputError(label, key + ".inner_radius", fmt_num(p.inner_radius),
-                       "must be below the outer radius " + fmt_num(p.outer_radius));
+      throw InputError(label, key + ".inner_radius", number_text(p.inner_radius),
+                       "must be below the outer radius " + number_text(p.outer_radius));
     t.profile.push_back(p);
   }
   if (t.profile.size() < 2)
     throw InputError(label, "tower.profile", std::to_string(t.profile.size()) + " rows",
                      "needs at least two rows, from z = 0 to z = length");
   if (t.profile.front().z != 0.0)
-    throw InputError(label, "tower.profile[0].z", fmt_num(t.profile.front().z), "must be 0 (the seabed)");
+    throw InputError(label, "tower.profile[0].z", number_text(t.profile.front().z), "must be 0 (the seabed)");
   if (std::abs(t.profile.back().z - L) > 1e-9 * L)
     throw InputError(label, "tower.profile[" + std::to_string(t.profile.size() - 1) + "].z",
-                     fmt_num(t.profile.back().z), "must equal tower.length = " + fmt_num(L));
+                     number_text(t.profile.back().z), "must equal tower.length = " + number_text(L));
   const bool empty_shaft = !(t.inner_liquid_level > h1);
   for (std::size_t i = 1; i < t.profile.size(); ++i) {
     const auto &a = t.profile[i - 1], &b = t.profile[i];
     const std::string key = "tower.profile[" + std::to_string(i) + "].z";
     if (b.z < a.z)
-      throw InputError(label, key, fmt_num(b.z), "z must not decrease (a repeated z marks a jump)");
+      throw InputError(label, key, number_text(b.z), "z must not decrease (a repeated z marks a jump)");
     if (b.z == a.z) {
       if (i >= 2 && t.profile[i - 2].z == a.z)
-        throw InputError(label, key, fmt_num(b.z), "a z may appear at most twice (one jump)");
+        throw InputError(label, key, number_text(b.z), "a z may appear at most twice (one jump)");
       // R_e may jump anywhere (issue 13; README "Steps anywhere" says what the hydrodynamics assume). R_i
       // may jump anywhere but inside the liquid column: the internal constraints need a continuous wall.
       const bool jump_i = a.inner_radius != b.inner_radius;
       if (jump_i && b.z > h1 && b.z <= t.inner_liquid_level && t.inner_liquid_level > h1)
-        throw InputError(label, key, fmt_num(b.z),
+        throw InputError(label, key, number_text(b.z),
                          "R_i may not jump inside the liquid column (shaft_bottom, inner_liquid_level] = (" +
-                             fmt_num(h1) + ", " + fmt_num(t.inner_liquid_level) +
+                             number_text(h1) + ", " + number_text(t.inner_liquid_level) +
                              "]: the internal hydrodynamics need a continuous shaft wall there");
     }
   }
@@ -205,7 +219,7 @@ Model load_model_text(const std::string& text, const std::string& label,
     const bool below = p.z < h1 || (p.z == h1 && (i + 1 < t.profile.size() && t.profile[i + 1].z == h1));
     if (!empty_shaft && below && p.inner_radius != 0.0)
       throw InputError(label, "tower.profile[" + std::to_string(i) + "].inner_radius",
-                       fmt_num(p.inner_radius),
+                       number_text(p.inner_radius),
                        "must be 0 below tower.shaft_bottom (the shaft holds liquid)");
   }
 
@@ -223,16 +237,17 @@ Model load_model_text(const std::string& text, const std::string& label,
     s.density = r.number(base + ".density", Rule::Positive);
     s.youngs_modulus = r.number(base + ".youngs_modulus", Rule::Positive);
     if (std::abs(s.z_from - covered) > 1e-9 * L)
-      throw InputError(label, base + ".z_from", fmt_num(s.z_from),
-                       "segments must be contiguous and ascending: expected " + fmt_num(covered));
+      throw InputError(label, base + ".z_from", number_text(s.z_from),
+                       "segments must be contiguous and ascending: expected " + number_text(covered));
     if (!(s.z_to > s.z_from))
-      throw InputError(label, base + ".z_to", fmt_num(s.z_to), "must exceed z_from = " + fmt_num(s.z_from));
+      throw InputError(label, base + ".z_to", number_text(s.z_to),
+                       "must exceed z_from = " + number_text(s.z_from));
     covered = s.z_to;
     t.segments.push_back(s);
   }
   if (t.segments.empty() || (!segs->empty() && std::abs(covered - L) > 1e-9 * L))
-    throw InputError(label, "tower.segment", "up to z = " + fmt_num(covered),
-                     "segments must cover 0 <= z <= length = " + fmt_num(L));
+    throw InputError(label, "tower.segment", "up to z = " + number_text(covered),
+                     "segments must cover 0 <= z <= length = " + number_text(L));
 
   read_point_masses(r, t);
   read_section_table(r, t);
@@ -240,11 +255,11 @@ Model load_model_text(const std::string& text, const std::string& label,
   // environment vs tower
   if (env.sea_depth > 0.0 && env.sea_depth < l2)
     throw InputError(
-        label, "environment.sea_depth", fmt_num(env.sea_depth),
-        "a sea shallower than the caisson top (d < l2 = " + fmt_num(l2) + ") is outside the model");
+        label, "environment.sea_depth", number_text(env.sea_depth),
+        "a sea shallower than the caisson top (d < l2 = " + number_text(l2) + ") is outside the model");
   if (env.sea_depth >= L)
-    throw InputError(label, "environment.sea_depth", fmt_num(env.sea_depth),
-                     "the tower top must stand above the sea surface (d < length = " + fmt_num(L) + ")");
+    throw InputError(label, "environment.sea_depth", number_text(env.sea_depth),
+                     "the tower top must stand above the sea surface (d < length = " + number_text(L) + ")");
   if (env.gravity == 0.0 && (env.sea_depth > 0.0 || !empty_shaft))
     throw InputError(label, "environment.gravity", "0",
                      "gravity 0 is allowed only with neither sea water nor contained liquid");
@@ -256,7 +271,7 @@ Model load_model_text(const std::string& text, const std::string& label,
     soil.shear_modulus = r.number("soil.shear_modulus", Rule::Positive);
     soil.poisson_ratio = r.number("soil.poisson_ratio", Rule::NonNegative);
     if (soil.poisson_ratio >= 0.5)
-      throw InputError(label, "soil.poisson_ratio", fmt_num(soil.poisson_ratio), "must lie in [0, 0.5)");
+      throw InputError(label, "soil.poisson_ratio", number_text(soil.poisson_ratio), "must lie in [0, 0.5)");
     soil.foundation_radius = r.number("soil.foundation_radius", Rule::Positive);
     soil.density = r.number_or("soil.density", soil.density, Rule::Positive);
   }
@@ -302,11 +317,11 @@ Model load_model_text(const std::string& text, const std::string& label,
   ds.quadrature_points = r.integer_or("discretisation.quadrature_points", ds.quadrature_points, 2, 64);
   ds.quadrature_max_piece =
       r.number_or("discretisation.quadrature_max_piece", ds.quadrature_max_piece, Rule::Positive);
-  ds.basis = r.choice_or("discretisation.basis", ds.basis, {"paper", "elements"});
+  ds.basis = r.enum_or("discretisation.basis", ds.basis, kBasisNames);
   ds.element_degree = r.integer_or("discretisation.element_degree", ds.element_degree, 3, 30);
   ds.element_max_length =
       r.number_or("discretisation.element_max_length", ds.element_max_length, Rule::NonNegative);
-  if (ds.basis == "paper" &&
+  if (ds.basis == BasisKind::Paper &&
       ds.beam_functions[0] + ds.beam_functions[1] + ds.beam_functions[2] + (soil.rigid ? 0 : 2) == 0)
     throw InputError(label, "discretisation.beam_functions", "[0, 0, 0]",
                      "a clamped tower needs at least one beam function");
@@ -324,13 +339,14 @@ Model load_model_text(const std::string& text, const std::string& label,
     for (std::size_t i = 1; i < t.profile.size(); ++i) {
       const auto &a = t.profile[i - 1], &b = t.profile[i];
       if (a.z < zf + t.smoothing && b.z > zf - t.smoothing && b.z > a.z && a.inner_radius != b.inner_radius) {
-        warnings->push_back(label + ": tower.inner_liquid_level = " + fmt_num(zf) +
+        warnings->push_back(label + ": tower.inner_liquid_level = " + number_text(zf) +
                             ": R_i is not constant at the inner free surface; eq. (63) assumes an upright "
                             "cylinder there");
         break;
       }
     }
   }
+  m.source_text = echoed_text(root, t.sections);
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 
 namespace monotower {
 namespace {
@@ -55,10 +56,9 @@ std::string node_text(const toml::node& n) {
   std::ostringstream s;
   if (auto str = n.as_string())
     s << '"' << str->get() << '"';
-  else if (auto d = n.as_floating_point()) {
-    s.precision(10);
-    s << d->get();
-  } else if (auto i = n.as_integer())
+  else if (auto d = n.as_floating_point())
+    s << number_text(d->get());
+  else if (auto i = n.as_integer())
     s << i->get();
   else if (auto b = n.as_boolean())
     s << (b->get() ? "true" : "false");

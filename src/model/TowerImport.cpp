@@ -7,6 +7,7 @@
 
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 
 namespace monotower {
 namespace {
@@ -28,22 +29,7 @@ std::vector<std::string> tokens(const std::string& line) {
   return t;
 }
 
-bool to_number(const std::string& s, double& v) {
-  try {
-    std::size_t used = 0;
-    v = std::stod(s, &used);
-    return used == s.size() && std::isfinite(v);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-std::string num(double v) {  // for messages
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+bool to_number(const std::string& s, double& v) { return parse_number_text(s, v) && std::isfinite(v); }
 
 std::string line_key(std::size_t i) { return "line " + std::to_string(i + 1); }
 
@@ -85,20 +71,22 @@ void check_table(const std::string& file, const std::vector<std::size_t>& rows, 
   const std::size_t n = fraction.size();
   if (n < 2) throw InputError(file, "stations", std::to_string(n), "needs at least two stations");
   if (std::abs(fraction.front()) > 1e-9)
-    throw InputError(file, line_key(rows.front()), num(fraction.front()),
+    throw InputError(file, line_key(rows.front()), number_text(fraction.front()),
                      "the first station must be at the tower base (fraction 0)");
   if (std::abs(fraction.back() - 1) > 1e-6)
-    throw InputError(file, line_key(rows.back()), num(fraction.back()),
+    throw InputError(file, line_key(rows.back()), number_text(fraction.back()),
                      "the last station must be at the tower top (fraction 1)");
   for (std::size_t i = 0; i < n; ++i) {
     if (i > 0 && fraction[i] < fraction[i - 1])
-      throw InputError(file, line_key(rows[i]), num(fraction[i]), "stations must be sorted, base to top");
+      throw InputError(file, line_key(rows[i]), number_text(fraction[i]),
+                       "stations must be sorted, base to top");
     if (!(t.mass_per_length[i] > 0) || !(t.bending_stiffness[i] > 0))
       throw InputError(file, line_key(rows[i]),
-                       num(t.mass_per_length[i]) + ", " + num(t.bending_stiffness[i]),
+                       number_text(t.mass_per_length[i]) + ", " + number_text(t.bending_stiffness[i]),
                        "mass per length and bending stiffness must be > 0");
     if (!t.rotary_inertia.empty() && !(t.rotary_inertia[i] >= 0))
-      throw InputError(file, line_key(rows[i]), num(t.rotary_inertia[i]), "rotary inertia must be >= 0");
+      throw InputError(file, line_key(rows[i]), number_text(t.rotary_inertia[i]),
+                       "rotary inertia must be >= 0");
   }
 }
 
@@ -107,7 +95,7 @@ void check_table(const std::string& file, const std::vector<std::size_t>& rows, 
 ImportedTower import_bmodes(const std::string& path, const BmodesOptions& o) {
   const auto lines = read_lines(path);
   if (!(o.length > 0))
-    throw InputError(path, "--length", num(o.length), "give the flexible tower length (m) > 0");
+    throw InputError(path, "--length", number_text(o.length), "give the flexible tower length (m) > 0");
   if (o.direction != "flap" && o.direction != "edge")
     throw InputError(path, "--direction", o.direction, "must be flap or edge");
   ImportedTower t;
@@ -166,7 +154,8 @@ ImportedTower import_elastodyn(const std::string& path, const ElastodynOptions& 
   t.source = "ElastoDyn tower file " + path;
   t.name = lines.size() > 1 ? lines[1] : "elastodyn";
   const double n = keyed(kv, path, "NTwInpSt", true, 0);
-  if (n < 2 || n != std::floor(n)) throw InputError(path, "NTwInpSt", num(n), "must be an integer >= 2");
+  if (n < 2 || n != std::floor(n))
+    throw InputError(path, "NTwInpSt", number_text(n), "must be an integer >= 2");
   const double adj_mass = keyed(kv, path, "AdjTwMa", false, 1.0);
   const double adj_stiff = keyed(kv, path, o.direction == "fa" ? "AdjFASt" : "AdjSSSt", false, 1.0);
   std::size_t start = lines.size();
@@ -186,16 +175,18 @@ ImportedTower import_elastodyn(const std::string& path, const ElastodynOptions& 
     rows.push_back(i);
   }
   if (fraction.size() < static_cast<std::size_t>(n))
-    throw InputError(path, "NTwInpSt", num(n), "only " + std::to_string(fraction.size()) + " rows follow");
+    throw InputError(path, "NTwInpSt", number_text(n),
+                     "only " + std::to_string(fraction.size()) + " rows follow");
   check_table(path, rows, t, fraction);
-  t.notes.push_back("direction " + o.direction + ", AdjTwMa = " + num(adj_mass) + " and Adj" +
-                    (o.direction == "fa" ? "FASt" : "SSSt") + " = " + num(adj_stiff) + " applied");
+  t.notes.push_back("direction " + o.direction + ", AdjTwMa = " + number_text(adj_mass) + " and Adj" +
+                    (o.direction == "fa" ? "FASt" : "SSSt") + " = " + number_text(adj_stiff) + " applied");
   if (!o.main_file.empty()) {
     const auto main = keyed_values(read_lines(o.main_file));
     const std::string& f = o.main_file;
     t.length = keyed(main, f, "TowerHt", true, 0) - keyed(main, f, "TowerBsHt", true, 0);
     if (!(t.length > 0))
-      throw InputError(f, "TowerHt", num(keyed(main, f, "TowerHt", true, 0)), "must exceed TowerBsHt");
+      throw InputError(f, "TowerHt", number_text(keyed(main, f, "TowerHt", true, 0)),
+                       "must exceed TowerBsHt");
     // Tower-top point masses in the tower-top frame (x downwind, z up from the yaw bearing).
     const double tilt = keyed(main, f, "ShftTilt", true, 0) * kPi / 180.0;
     const double hub_z =
@@ -216,11 +207,11 @@ ImportedTower import_elastodyn(const std::string& path, const ElastodynOptions& 
     t.top_cg = m > 0 ? mz / m : 0.0;
     t.top_inertia = mr2;  // about the tower-top point, lumps as points (eq. 4's I_p11)
     t.notes.push_back("tower-top body from " + f + ": YawBrMass + NacMass + HubMass" +
-                      (o.rotor_mass > 0 ? " + --rotor-mass " + num(o.rotor_mass) : std::string("")) +
+                      (o.rotor_mass > 0 ? " + --rotor-mass " + number_text(o.rotor_mass) : std::string("")) +
                       " as point masses (own inertias not included)");
   } else {
     if (!(o.length > 0))
-      throw InputError(path, "--length", num(o.length),
+      throw InputError(path, "--length", number_text(o.length),
                        "give --main MAINFILE or the flexible length (m) > 0");
     t.length = o.length;
   }

@@ -7,6 +7,7 @@
 
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 #include "model/TomlAccess.hpp"
 #include "scenario/ScenarioLimits.hpp"
 
@@ -79,12 +80,6 @@ const std::set<std::string>& scenario_schema() {
   };
   return keys;
 }
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
@@ -155,8 +150,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
       l.direction = r.enum_or(b + ".direction", LoadDirection::Horizontal, kLoadDirectionNames);
       l.z = r.number_or(b + ".z", s.model.tower.length, Rule::NonNegative);
       if (l.z > s.model.tower.length)
-        throw InputError(path, b + ".z", num(l.z),
-                         "must lie on the tower, 0 <= z <= length = " + num(s.model.tower.length));
+        throw InputError(path, b + ".z", number_text(l.z),
+                         "must lie on the tower, 0 <= z <= length = " + number_text(s.model.tower.length));
       l.start = r.number_or(b + ".start", 0.0, Rule::NonNegative);
       l.duration = r.number(b + ".duration", Rule::Positive);
       const bool has_peak = r.has(b + ".peak"), has_impulse = r.has(b + ".impulse");
@@ -181,8 +176,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   sim.duration = r.number_or("simulation.duration", sim.duration, Rule::Positive);
   sim.sample_interval = r.number_or("simulation.sample_interval", sim.sample_interval, Rule::Positive);
   if (sim.sample_interval > sim.duration)
-    throw InputError(path, "simulation.sample_interval", num(sim.sample_interval),
-                     "must not exceed simulation.duration = " + num(sim.duration));
+    throw InputError(path, "simulation.sample_interval", number_text(sim.sample_interval),
+                     "must not exceed simulation.duration = " + number_text(sim.duration));
   sim.integrator = r.enum_or("simulation.integrator", sim.integrator, kIntegratorNames);
   sim.rtol = r.number_or("simulation.rtol", sim.rtol, Rule::Positive);
   sim.atol = r.number_or("simulation.atol", sim.atol, Rule::Positive);
@@ -202,7 +197,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
 
   s.damping.structural_ratio = r.number_or("damping.structural_ratio", 0.0, Rule::NonNegative);
   if (s.damping.structural_ratio >= 1)
-    throw InputError(path, "damping.structural_ratio", num(s.damping.structural_ratio), "must lie in [0, 1)");
+    throw InputError(path, "damping.structural_ratio", number_text(s.damping.structural_ratio),
+                     "must lie in [0, 1)");
   s.damping.soil_dashpots = r.boolean_or("damping.soil_dashpots", false);
   const std::string soil_model =
       r.choice_or("damping.soil_model", "matched", {"matched", "richart", "veletsos-verbic"});

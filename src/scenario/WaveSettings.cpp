@@ -6,17 +6,11 @@
 #include <sstream>
 
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 #include "model/TomlAccess.hpp"
 
 namespace monotower {
 namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 std::vector<double> number_array(const TomlReader& r, const std::string& key) {
   const toml::array* a = r.array(key);
   std::vector<double> out;
@@ -43,9 +37,9 @@ WaveSettings read_wave_settings(const TomlReader& r, const std::string& path) {
   if (w.kind == WaveKind::Regular) {
     w.height = r.number("waves.height", Rule::Finite);
     if (!(w.height > 0))
-      throw InputError(path, "waves.height", num(w.height), "must be > 0 (m, crest to trough)");
+      throw InputError(path, "waves.height", number_text(w.height), "must be > 0 (m, crest to trough)");
     w.period = r.number("waves.period", Rule::Finite);
-    if (!(w.period > 0)) throw InputError(path, "waves.period", num(w.period), "must be > 0 (s)");
+    if (!(w.period > 0)) throw InputError(path, "waves.period", number_text(w.period), "must be > 0 (s)");
     w.phase = r.number_or("waves.phase", 0.0, Rule::Finite);
   } else if (w.kind == WaveKind::Irregular) {
     const std::string sp =
@@ -66,9 +60,9 @@ WaveSettings read_wave_settings(const TomlReader& r, const std::string& path) {
     } else {
       w.hs = r.number("waves.hs", Rule::Finite);
       if (!(w.hs > 0))
-        throw InputError(path, "waves.hs", num(w.hs), "must be > 0 (significant wave height, m)");
+        throw InputError(path, "waves.hs", number_text(w.hs), "must be > 0 (significant wave height, m)");
       w.tp = r.number("waves.tp", Rule::Finite);
-      if (!(w.tp > 0)) throw InputError(path, "waves.tp", num(w.tp), "must be > 0 (peak period, s)");
+      if (!(w.tp > 0)) throw InputError(path, "waves.tp", number_text(w.tp), "must be > 0 (peak period, s)");
     }
     if (r.has("waves.gamma")) {
       if (w.spectrum != WaveSpectrumKind::Jonswap)
@@ -77,7 +71,7 @@ WaveSettings read_wave_settings(const TomlReader& r, const std::string& path) {
       w.gamma = r.number("waves.gamma", Rule::Finite);
       // DNV-RP-C205 (2010) 3.5.5.5: the JONSWAP form is reasonable for 1 <= gamma <= 7.
       if (!(w.gamma >= 1 && w.gamma <= 7))
-        throw InputError(path, "waves.gamma", num(w.gamma), "must lie in [1, 7] (DNV-RP-C205 3.5.5)");
+        throw InputError(path, "waves.gamma", number_text(w.gamma), "must lie in [1, 7] (DNV-RP-C205 3.5.5)");
     }
     const int seed = r.integer_or("waves.seed", 1, 0, 2147483647);
     w.seed = static_cast<unsigned long long>(seed);

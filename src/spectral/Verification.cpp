@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 #include "spectral/LogDecrement.hpp"
 #include "spectral/MatrixPencil.hpp"
 
@@ -14,23 +15,17 @@ namespace {
 
 constexpr std::size_t kMinSamples = 16;
 
-std::string show(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 /// dt of a uniform time axis; InputError when the spacing varies by more than 1e-6 relative.
 double uniform_step(const std::vector<double>& t) {
   const double dt = (t.back() - t.front()) / double(t.size() - 1);
   if (!(dt > 0.0) || !std::isfinite(dt))
-    throw InputError("verify: time axis from " + show(t.front()) + " s to " + show(t.back()) +
-                     " s: must increase");
+    throw InputError("verify: time axis from " + number_text(t.front(), 6) + " s to " +
+                     number_text(t.back(), 6) + " s: must increase");
   for (std::size_t i = 1; i < t.size(); ++i)
     if (std::abs(t[i] - t[i - 1] - dt) > 1e-6 * dt)
-      throw InputError("verify: time step " + show(t[i] - t[i - 1]) + " s at t = " + show(t[i]) +
-                       " s: the spectral check needs a uniform sample interval (" + show(dt) + " s)");
+      throw InputError(
+          "verify: time step " + number_text(t[i] - t[i - 1], 6) + " s at t = " + number_text(t[i], 6) +
+          " s: the spectral check needs a uniform sample interval (" + number_text(dt, 6) + " s)");
   return dt;
 }
 
@@ -89,10 +84,12 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
   if (direct.empty()) throw InputError("verify: no direct eigenperiods to check against");
   for (const DirectMode& d : direct)
     if (!(d.period > 0.0) || !std::isfinite(d.period))
-      throw InputError("verify: direct period " + d.label + " = " + show(d.period) + " s: must be > 0");
-  if (!(o.tolerance > 0.0)) throw InputError("verify: --tolerance = " + show(o.tolerance) + ": must be > 0");
+      throw InputError("verify: direct period " + d.label + " = " + number_text(d.period, 6) +
+                       " s: must be > 0");
+  if (!(o.tolerance > 0.0))
+    throw InputError("verify: --tolerance = " + number_text(o.tolerance, 6) + ": must be > 0");
   if (!(o.peak_threshold > 0.0 && o.peak_threshold < 1.0))
-    throw InputError("verify: --threshold = " + show(o.peak_threshold) + ": must lie in (0, 1)");
+    throw InputError("verify: --threshold = " + number_text(o.peak_threshold, 6) + ": must lie in (0, 1)");
   for (const std::string& e : expected)
     if (std::none_of(direct.begin(), direct.end(), [&](const DirectMode& d) { return d.label == e; })) {
       std::string known;
@@ -155,11 +152,13 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
     std::vector<std::string> why;
     if (taken[k]) why.push_back("a second peak nearest to " + d.label);
     if (m.fft_bins > o.fft_bin_fraction)
-      why.push_back("FFT " + show(m.fft_bins) + " bins off (allowed " + show(o.fft_bin_fraction) + ")");
+      why.push_back("FFT " + number_text(m.fft_bins, 6) + " bins off (allowed " +
+                    number_text(o.fft_bin_fraction, 6) + ")");
     if (m.pencil_period == 0.0)
       why.push_back("no high-resolution estimate within a bin");
     else if (std::abs(m.pencil_relative) > o.tolerance)
-      why.push_back("high-res " + show(m.pencil_relative) + " relative (allowed " + show(o.tolerance) + ")");
+      why.push_back("high-res " + number_text(m.pencil_relative, 6) + " relative (allowed " +
+                    number_text(o.tolerance, 6) + ")");
     for (const std::string& w : why) m.note += (m.note.empty() ? "" : "; ") + w;
     m.passed = why.empty();
     taken[k] = true;
@@ -174,7 +173,7 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
         *std::find_if(direct.begin(), direct.end(), [&](const DirectMode& dm) { return dm.label == e; });
     ModeCheck m = check_of(d);
     m.expected = true;
-    m.note = "expected, but no spectral peak above " + show(o.peak_threshold) + " x the largest";
+    m.note = "expected, but no spectral peak above " + number_text(o.peak_threshold, 6) + " x the largest";
     r.modes.push_back(m);
   }
   r.passed = r.failures() == 0;

@@ -8,18 +8,12 @@
 #include <sstream>
 
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 
 namespace monotower {
 namespace waves {
 namespace {
 constexpr std::size_t kMinSamples = 16;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 std::vector<double> split_numbers(const std::string& line, bool& numeric) {
   std::vector<double> out;
@@ -70,7 +64,7 @@ ElevationRecord read_csv(const WaveSettings& s) {
                        "give one column (elevation, m) or two (time s, elevation m) on every row");
     for (double x : v)
       if (!std::isfinite(x))
-        throw InputError(s.file, "row " + std::to_string(row), num(x), "every value must be finite");
+        throw InputError(s.file, "row " + std::to_string(row), number_text(x), "every value must be finite");
     if (columns == 2) time.push_back(v[0]);
     eta.push_back(v.back());
   }
@@ -81,19 +75,19 @@ ElevationRecord read_csv(const WaveSettings& s) {
                      "an elevation record needs at least " + std::to_string(kMinSamples) + " samples");
   if (columns == 2) {
     const double dt = (time.back() - time.front()) / static_cast<double>(time.size() - 1);
-    if (!(dt > 0)) throw InputError(s.file, "time", num(dt), "the time column must increase");
+    if (!(dt > 0)) throw InputError(s.file, "time", number_text(dt), "the time column must increase");
     for (std::size_t i = 1; i < time.size(); ++i)
       if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt)
-        throw InputError(s.file, "time (data row " + std::to_string(i + 1) + ")", num(time[i]),
-                         "the samples must be uniform: spacing " + num(time[i] - time[i - 1]) + " s, mean " +
-                             num(dt) + " s (resample the record)");
+        throw InputError(s.file, "time (data row " + std::to_string(i + 1) + ")", number_text(time[i]),
+                         "the samples must be uniform: spacing " + number_text(time[i] - time[i - 1]) +
+                             " s, mean " + number_text(dt) + " s (resample the record)");
     if (s.sample_rate > 0 && std::abs(s.sample_rate * dt - 1) > 1e-6)
-      throw InputError(s.source_file, "waves.sample_rate", num(s.sample_rate),
-                       "disagrees with the time column of " + s.file + " (" + num(1 / dt) + " Hz)");
+      throw InputError(s.source_file, "waves.sample_rate", number_text(s.sample_rate),
+                       "disagrees with the time column of " + s.file + " (" + number_text(1 / dt) + " Hz)");
     r.dt = dt;
   } else {
     if (!(s.sample_rate > 0))
-      throw InputError(s.source_file, "waves.sample_rate", num(s.sample_rate),
+      throw InputError(s.source_file, "waves.sample_rate", number_text(s.sample_rate),
                        "a one-column elevation file needs the sample rate (Hz, > 0)");
     r.dt = 1.0 / s.sample_rate;
   }
@@ -120,11 +114,12 @@ ElevationRecord read_hdf5(const WaveSettings& s) {
     if (!(rate > 0)) {
       if (!ds.attrExists("sample_rate"))
         throw InputError(
-            s.source_file, "waves.sample_rate", num(s.sample_rate),
+            s.source_file, "waves.sample_rate", number_text(s.sample_rate),
             "give the sample rate (Hz): " + s.file + ":" + s.dataset + " has no sample_rate attribute");
       ds.openAttribute("sample_rate").read(H5::PredType::NATIVE_DOUBLE, &rate);
       if (!(rate > 0) || !std::isfinite(rate))
-        throw InputError(s.file, s.dataset + "@sample_rate", num(rate), "must be a finite rate > 0 (Hz)");
+        throw InputError(s.file, s.dataset + "@sample_rate", number_text(rate),
+                         "must be a finite rate > 0 (Hz)");
     }
   } catch (const H5::Exception&) {
     throw InputError(s.source_file, "waves.file", "\"" + s.file + "\"", "is not a readable HDF5 file");
@@ -135,7 +130,7 @@ ElevationRecord read_hdf5(const WaveSettings& s) {
                      "an elevation record needs at least " + std::to_string(kMinSamples) + " samples");
   for (std::size_t i = 0; i < r.elevation.size(); ++i)
     if (!std::isfinite(r.elevation[i]))
-      throw InputError(s.file, s.dataset + "[" + std::to_string(i) + "]", num(r.elevation[i]),
+      throw InputError(s.file, s.dataset + "[" + std::to_string(i) + "]", number_text(r.elevation[i]),
                        "every value must be finite");
   return r;
 }

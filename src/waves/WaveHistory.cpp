@@ -12,6 +12,7 @@
 
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 #include "hydro/WaveDispersion.hpp"
 #include "model/Model.hpp"
 #include "waves/ElevationRecord.hpp"
@@ -22,13 +23,6 @@ namespace waves {
 namespace {
 // Variance outside the excitation table: a warning above 1e-4 of the total, bad input above 1 %.
 constexpr double kDropWarn = 1e-4, kDropLimit = 1e-2;
-
-std::string num(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
 
 Eigen::Index fft_length(double span, double dt) {
   Eigen::Index n = 16;
@@ -44,18 +38,18 @@ void check_breaking(WavePlan& p, double height, double omega, double g, double d
   const double K = wave_number(omega, g, d), steepness = height * K / (2 * kPi);
   const double limit = 0.142 * std::tanh(K * d);
   if (steepness > limit)
-    p.warnings.push_back(p.settings.source_file + ": " + key + " = " + num(height) +
-                         " m: H/lambda = " + num(steepness, 4) +
-                         " exceeds the breaking limit 0.142 tanh(K d) = " + num(limit, 4) +
+    p.warnings.push_back(p.settings.source_file + ": " + key + " = " + number_text(height, 6) +
+                         " m: H/lambda = " + number_text(steepness, 4) +
+                         " exceeds the breaking limit 0.142 tanh(K d) = " + number_text(limit, 4) +
                          " (Miche); linear wave theory is not meaningful there");
 }
 
 void check_dropped(WavePlan& p, double dropped, double total, const std::string& key,
                    const std::string& value, double lo, double hi) {
   const double share = total > 0 ? dropped / total : 0.0;
-  const std::string what = num(100 * share, 3) +
-                           " % of the elevation variance lies outside the excitation table (" + num(lo, 4) +
-                           " .. " + num(hi, 4) + " rad/s)";
+  const std::string what = number_text(100 * share, 3) +
+                           " % of the elevation variance lies outside the excitation table (" +
+                           number_text(lo, 4) + " .. " + number_text(hi, 4) + " rad/s)";
   if (share > kDropLimit)
     throw InputError(p.settings.source_file, key, value, what + ": at most 1 % may be dropped");
   if (share > kDropWarn) p.warnings.push_back(p.settings.source_file + ": " + what + "; dropped");
@@ -69,9 +63,9 @@ void plan_regular(WavePlan& p, double g, double d, double duration, double dt_ou
   const WaveSettings& s = p.settings;
   const double w = 2 * kPi / s.period;
   if (w < lo || w > hi)
-    throw InputError(s.source_file, "waves.period", num(s.period),
-                     "lies outside the excitation table's range " + num(2 * kPi / hi, 4) + " .. " +
-                         num(2 * kPi / lo, 4) + " s");
+    throw InputError(s.source_file, "waves.period", number_text(s.period, 6),
+                     "lies outside the excitation table's range " + number_text(2 * kPi / hi, 4) + " .. " +
+                         number_text(2 * kPi / lo, 4) + " s");
   check_breaking(p, s.height, w, g, d, "waves.height");
   p.omega = Eigen::VectorXd::Constant(1, w);
   // eta = Re{a e^{-i w t}} = H/2 cos(w t - phase).
@@ -93,14 +87,14 @@ void plan_irregular(WavePlan& p, double g, double d, double duration, double dt_
   if (s.spectrum != WaveSpectrumKind::Table) check_breaking(p, s.hs, 2 * kPi / s.tp, g, d, "waves.hs");
   double w_cut = s.omega_max > 0 ? s.omega_max : spectrum.upper_frequency(1e-4);
   const std::string cut_key = s.omega_max > 0 ? "waves.omega_max" : "waves.tp";
-  const std::string cut_value = s.omega_max > 0 ? num(s.omega_max) : num(s.tp);
+  const std::string cut_value = s.omega_max > 0 ? number_text(s.omega_max, 6) : number_text(s.tp, 6);
   if (w_cut > hi) {
     check_dropped(p, p.spectrum_m0 - spectrum.moment(0, hi), p.spectrum_m0, cut_key, cut_value, lo, hi);
     w_cut = hi;
   }
   check_dropped(p, spectrum.moment(0, lo), p.spectrum_m0,
                 s.spectrum == WaveSpectrumKind::Table ? "waves.spectrum_omega" : "waves.tp",
-                s.spectrum == WaveSpectrumKind::Table ? "(table)" : num(s.tp), lo, hi);
+                s.spectrum == WaveSpectrumKind::Table ? "(table)" : number_text(s.tp, 6), lo, hi);
   // Nyquist pi / dt = pi w_cut; at the peak (w_p ~ w_cut / 10) linear interpolation keeps (w dt)^2/12 < 1e-3.
   p.dt = std::min(dt_out, 1.0 / w_cut);
   p.samples = static_cast<Eigen::Index>(std::ceil(duration / p.dt)) + 2;
@@ -118,8 +112,8 @@ void plan_irregular(WavePlan& p, double g, double d, double duration, double dt_
       a.push_back(std::sqrt(2 * spectrum.density(w.back()) * p.d_omega));
     }
     p.notes.push_back("inverse-FFT synthesis: " + std::to_string(w.size()) +
-                      " components, d omega = " + num(p.d_omega, 4) + " rad/s, repeat period " +
-                      num(static_cast<double>(p.fft_size) * p.dt, 6) + " s >= the run");
+                      " components, d omega = " + number_text(p.d_omega, 4) + " rad/s, repeat period " +
+                      number_text(static_cast<double>(p.fft_size) * p.dt, 6) + " s >= the run");
   } else {
     const double w_low = std::max(
         lo, s.spectrum == WaveSpectrumKind::Table ? s.table_omega.front() : 0.4 * spectrum.peak_omega());
@@ -130,31 +124,34 @@ void plan_irregular(WavePlan& p, double g, double d, double duration, double dt_
       w.push_back(w_low + (j + u) * dw);
       a.push_back(std::sqrt(2 * spectrum.density(w.back()) * dw));
     }
-    p.notes.push_back(std::to_string(s.components) + " components in equal bins of " + num(dw, 4) +
-                      " rad/s on " + num(w_low, 4) + " .. " + num(w_cut, 4) +
+    p.notes.push_back(std::to_string(s.components) + " components in equal bins of " + number_text(dw, 4) +
+                      " rad/s on " + number_text(w_low, 4) + " .. " + number_text(w_cut, 4) +
                       " rad/s (random frequency in each bin)");
     if (2 * kPi / dw < duration)
-      p.warnings.push_back(s.source_file + ": waves.components = " + std::to_string(s.components) +
-                           ": the bin width " + num(dw, 4) +
-                           " rad/s decorrelates the sea only over 2 pi / d omega = " + num(2 * kPi / dw, 5) +
-                           " s, shorter than the run; use more components or synthesis = \"fft\"");
+      p.warnings.push_back(
+          s.source_file + ": waves.components = " + std::to_string(s.components) + ": the bin width " +
+          number_text(dw, 4) +
+          " rad/s decorrelates the sea only over 2 pi / d omega = " + number_text(2 * kPi / dw, 5) +
+          " s, shorter than the run; use more components or synthesis = \"fft\"");
   }
   p.omega = Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
   p.amplitude.resize(p.omega.size());
   for (Eigen::Index j = 0; j < p.omega.size(); ++j)
     p.amplitude[j] = std::polar(a[static_cast<std::size_t>(j)], phase(engine));
   p.variance = 0.5 * p.amplitude.squaredNorm();
-  p.notes.push_back("spectrum m0 = " + num(p.spectrum_m0, 6) + " m^2 (4 sqrt(m0) = " +
-                    num(4 * std::sqrt(p.spectrum_m0), 6) + " m), synthesised variance " + num(p.variance, 6) +
-                    " m^2" + (s.spectrum == WaveSpectrumKind::Jonswap ? ", gamma = " + num(p.gamma, 4) : ""));
+  p.notes.push_back("spectrum m0 = " + number_text(p.spectrum_m0, 6) +
+                    " m^2 (4 sqrt(m0) = " + number_text(4 * std::sqrt(p.spectrum_m0), 6) +
+                    " m), synthesised variance " + number_text(p.variance, 6) + " m^2" +
+                    (s.spectrum == WaveSpectrumKind::Jonswap ? ", gamma = " + number_text(p.gamma, 4) : ""));
 }
 
 void plan_record(WavePlan& p, double duration, double dt_out, double lo, double hi) {
   const WaveSettings& s = p.settings;
   const ElevationRecord rec = read_elevation_record(s);
   if (rec.duration() < duration * (1 - 1e-12))
-    throw InputError(s.source_file, "simulation.duration", num(duration),
-                     "exceeds the elevation record's length " + num(rec.duration()) + " s (" + s.file + ")");
+    throw InputError(
+        s.source_file, "simulation.duration", number_text(duration, 6),
+        "exceeds the elevation record's length " + number_text(rec.duration(), 6) + " s (" + s.file + ")");
   const Eigen::Index m = static_cast<Eigen::Index>(rec.elevation.size());
   Eigen::Index nr = 16;
   while (nr < 2 * m) nr *= 2;  // zero padding: the force near t = 0 does not see the record's end
@@ -199,9 +196,10 @@ void plan_record(WavePlan& p, double duration, double dt_out, double lo, double 
   p.fft_size = nr * refine;
   p.samples = std::min<Eigen::Index>(p.fft_size, static_cast<Eigen::Index>(std::ceil(duration / p.dt)) + 2);
   p.notes.push_back("elevation record " + s.file + ": " + std::to_string(m) + " samples at " +
-                    num(1 / rec.dt, 6) + " Hz, mean " + num(mean, 4) + " m (carries no force), std " +
-                    num(std::sqrt(p.variance * nr / m), 4) + " m; force by FFT over " + std::to_string(nr) +
-                    " points (zero-padded), " + std::to_string(refine) + "x band-limited refinement");
+                    number_text(1 / rec.dt, 6) + " Hz, mean " + number_text(mean, 4) +
+                    " m (carries no force), std " + number_text(std::sqrt(p.variance * nr / m), 4) +
+                    " m; force by FFT over " + std::to_string(nr) + " points (zero-padded), " +
+                    std::to_string(refine) + "x band-limited refinement");
 }
 }  // namespace
 
@@ -233,7 +231,7 @@ WavePlan plan_waves(const WaveSettings& settings, const Model& model, const std:
   if (settings.kind == WaveKind::Irregular) plan_irregular(p, g, d, duration, sample_interval, lo, hi);
   if (settings.kind == WaveKind::Elevation) plan_record(p, duration, sample_interval, lo, hi);
   if (settings.ramp > 0)
-    p.notes.push_back("half-cosine ramp of elevation and force over " + num(settings.ramp) + " s");
+    p.notes.push_back("half-cosine ramp of elevation and force over " + number_text(settings.ramp, 6) + " s");
   return p;
 }
 
@@ -251,9 +249,9 @@ Eigen::MatrixXcd excitation_at_components(const WavePlan& plan, const Excitation
     const double* begin = x.omega.data();
     const Eigen::Index i = static_cast<Eigen::Index>(std::lower_bound(begin, begin + nw, w) - begin);
     if (nw == 0 || i == nw || (i == 0 && x.omega[0] != w))
-      throw InputError("waves: the excitation table (" + num(nw ? x.omega[0] : 0) + " .. " +
-                       num(nw ? x.omega[nw - 1] : 0) + " rad/s) does not cover the component at " + num(w) +
-                       " rad/s");
+      throw InputError("waves: the excitation table (" + number_text(nw ? x.omega[0] : 0, 6) + " .. " +
+                       number_text(nw ? x.omega[nw - 1] : 0, 6) + " rad/s) does not cover the component at " +
+                       number_text(w, 6) + " rad/s");
     if (x.omega[i] == w) {
       out.row(j).head(q) = x.horizontal.row(i);
       out(j, q) = x.heave[i];
