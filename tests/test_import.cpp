@@ -138,3 +138,22 @@ TEST_CASE("import: bad tower files are input errors naming the file and the line
   cli_run::check_bad_input("import elastodyn", bad2, {"NTwInpSt", "required"},
                            {"--length", "80", "-o", (dir / "y.toml").string()});
 }
+
+TEST_CASE("import --sections-file: the table in a CSV beside the model gives the inline import's periods",
+          "[import][sections]") {
+  const fs::path dir = cli_run::work_dir("test_import");
+  const fs::path inline_model = dir / "inline.toml", file_model = dir / "models" / "with-file.toml",
+                 table = dir / "tables" / "sections.csv";
+  const fs::path input = example_copy("tower-bmodes.dat");
+  REQUIRE(cli_run::run("import bmodes", input, {"--length", "80", "-o", inline_model.string()}).code == 0);
+  const auto r =
+      cli_run::run("import bmodes", input,
+                   {"--length", "80", "-o", file_model.string(), "--sections-file", table.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(cli_run::read_file(file_model).find("file = \"../tables/sections.csv\"") != std::string::npos);
+  const Model a = load_model(inline_model.string()), b = load_model(file_model.string());
+  CHECK(b.tower.sections.z == a.tower.sections.z);  // 17 digits both ways: the same doubles
+  CHECK(b.tower.sections.bending_stiffness == a.tower.sections.bending_stiffness);
+  CHECK(model_periods(b) == model_periods(a));
+}

@@ -1,6 +1,7 @@
 // `monotower import bmodes FILE --length L ... -o MODEL.toml` and
 // `monotower import elastodyn TOWERFILE [--main MAINFILE] [--length L] ... -o MODEL.toml`: a tower of the
 // wind-energy tools as a monotower model file (model/TowerImport.hpp; README gives the conventions).
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -13,7 +14,7 @@ namespace monotower {
 namespace {
 
 struct ImportArgs {
-  std::string file, output;
+  std::string file, output, sections_file;
   double radius = 3.0;
   BmodesOptions bmodes;
   ElastodynOptions elastodyn;
@@ -22,9 +23,22 @@ struct ImportArgs {
 int finish(const ImportedTower& t, const ImportArgs& a) {
   const std::string text = imported_model_toml(t, a.radius);
   load_model_text(text, a.output);  // the file written is a valid model (its own checks)
-  write_text_atomically(a.output, text, "-o");
-  std::cout << "wrote " << a.output << ": " << t.z.size() << " stations over " << t.length << " m, top mass "
-            << t.top_mass << " kg\n";
+  if (!a.sections_file.empty()) {
+    // The model refers to the CSV by its path relative to the model file's folder (how it is read back).
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::absolute(a.output).lexically_normal().parent_path();
+    const fs::path csv = fs::absolute(a.sections_file).lexically_normal();
+    const fs::path rel = csv.lexically_relative(folder);
+    const std::string relative = (rel.empty() ? csv : rel).generic_string();
+    write_text_atomically(a.sections_file, imported_sections_csv(t), "--sections-file");
+    write_text_atomically(a.output, imported_model_toml(t, a.radius, relative), "-o");
+    load_model(a.output);  // and reads back as the same model
+    std::cout << "wrote " << a.sections_file << " (the section table) and ";
+  } else {
+    write_text_atomically(a.output, text, "-o");
+  }
+  std::cout << (a.sections_file.empty() ? "wrote " : "") << a.output << ": " << t.z.size()
+            << " stations over " << t.length << " m, top mass " << t.top_mass << " kg\n";
   return 0;
 }
 
@@ -45,6 +59,8 @@ void register_import(CLI::App& app, std::vector<CommandRunner>& runners) {
     b->add_option("--top-cg", a->bmodes.top_cg, "its centre of gravity above the top, m (BModes cm_axial)");
     b->add_option("--top-inertia", a->bmodes.top_inertia, "its inertia about the tower-top point, kg m^2");
     b->add_option("--radius", a->radius, "outer radius of the nominal tube profile, m (default 3)");
+    b->add_option("--sections-file", a->sections_file,
+                  "write the section table to this CSV, referred to by the model");
     runners.push_back({b, [a] { return finish(import_bmodes(a->file, a->bmodes), *a); }});
   }
   {
@@ -57,6 +73,8 @@ void register_import(CLI::App& app, std::vector<CommandRunner>& runners) {
     e->add_option("--direction", a->elastodyn.direction, "fa (fore-aft, default) or ss (side-to-side)");
     e->add_option("--rotor-mass", a->elastodyn.rotor_mass, "blade mass added at the hub, kg (default 0)");
     e->add_option("--radius", a->radius, "outer radius of the nominal tube profile, m (default 3)");
+    e->add_option("--sections-file", a->sections_file,
+                  "write the section table to this CSV, referred to by the model");
     runners.push_back({e, [a] { return finish(import_elastodyn(a->file, a->elastodyn), *a); }});
   }
 }

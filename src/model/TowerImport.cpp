@@ -219,7 +219,23 @@ ImportedTower import_elastodyn(const std::string& path, const ElastodynOptions& 
   return t;
 }
 
-std::string imported_model_toml(const ImportedTower& t, double radius) {
+std::string imported_sections_csv(const ImportedTower& t) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "# Section table imported by `monotower import` from the " << t.source
+    << "; SI units: z (m), mass_per_length (kg/m), bending_stiffness (N m^2)"
+    << (t.rotary_inertia.empty() ? "" : ", rotary_inertia (kg m)") << "; linear between stations.\n";
+  s << "z, mass_per_length, bending_stiffness" << (t.rotary_inertia.empty() ? "" : ", rotary_inertia")
+    << "\n";
+  for (std::size_t i = 0; i < t.z.size(); ++i) {
+    s << t.z[i] << ", " << t.mass_per_length[i] << ", " << t.bending_stiffness[i];
+    if (!t.rotary_inertia.empty()) s << ", " << t.rotary_inertia[i];
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string imported_model_toml(const ImportedTower& t, double radius, const std::string& sections_file) {
   std::ostringstream s;
   s.precision(17);
   const double L = t.length;
@@ -242,10 +258,17 @@ std::string imported_model_toml(const ImportedTower& t, double radius) {
     for (std::size_t i = 0; i < c.size(); ++i) s << (i ? ", " : "") << c[i];
     s << "]\n";
   };
-  column("z", t.z);
-  column("mass_per_length", t.mass_per_length);
-  column("bending_stiffness", t.bending_stiffness);
-  if (!t.rotary_inertia.empty()) column("rotary_inertia", t.rotary_inertia);
+  if (!sections_file.empty()) {
+    std::string f = sections_file;
+    for (auto& c : f)
+      if (c == '"' || c == '\\') c = '/';
+    s << "file = \"" << f << "\"  # relative to this file's folder\n";
+  } else {
+    column("z", t.z);
+    column("mass_per_length", t.mass_per_length);
+    column("bending_stiffness", t.bending_stiffness);
+    if (!t.rotary_inertia.empty()) column("rotary_inertia", t.rotary_inertia);
+  }
   s << "\n[soil]\nrigid = true\n\n[top_body]\nmass = " << t.top_mass << "\ncentre_of_gravity = " << t.top_cg
     << "\ninertia = " << t.top_inertia << "\n\n[discretisation]\nbasis = \"elements\"\nelement_degree = 7\n";
   return s.str();

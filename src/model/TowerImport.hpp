@@ -44,7 +44,14 @@ ImportedTower import_elastodyn(const std::string& tower_file, const ElastodynOpt
 
 /// The monotower model file (TOML) of an imported tower: a dry clamped tower (no sea, rigid soil), the table
 /// as [tower.sections] interpolation = "linear", the "elements" basis, a nominal tube profile of outer
-/// radius `outer_radius` (the profile defines only the wetted surface and the shaft).
-std::string imported_model_toml(const ImportedTower& tower, double outer_radius);
+/// radius `outer_radius` (the profile defines only the wetted surface and the shaft). With `sections_file`
+/// (a path relative to the model file's folder) the table is referred to as file = "..." instead of inline
+/// arrays; its content is imported_sections_csv(tower).
+std::string imported_model_toml(const ImportedTower& tower, double outer_radius,
+                                const std::string& sections_file = "");
+
+/// The section table as a [tower.sections] CSV file (model/CsvTable.hpp): a comment, the header
+/// z, mass_per_length, bending_stiffness[, rotary_inertia], one row per station, 17 significant digits.
+std::string imported_sections_csv(const ImportedTower& tower);
 
 }  // namespace monotower
