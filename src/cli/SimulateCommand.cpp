@@ -9,8 +9,10 @@
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
 #include "eigen/EigenAnalysis.hpp"
+#include "eigen/HeaveEigen.hpp"
 #include "hydro/StripExcitation.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/HydroCache.hpp"
 #include "output/SimulationOutput.hpp"
 #include "output/WaveOutput.hpp"
 #include "scenario/Scenario.hpp"
@@ -19,6 +21,7 @@
 #include "statespace/IntegratorChoice.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
+#include "timedomain/GlobalError.hpp"
 #include "waves/WaveHistory.hpp"
 
 namespace monotower {
@@ -31,6 +34,7 @@ struct SimulateArgs {
   bool csv = false;
   bool verify = false;
   std::string external = "trefftz", internal = "trefftz";
+  HydroSource hydro;
 };
 
 int run_simulate(const SimulateArgs& a) {
@@ -38,25 +42,26 @@ int run_simulate(const SimulateArgs& a) {
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   Scenario sc = load_scenario(a.scenario, overrides);
   if (!a.output.empty()) sc.output_file = a.output;
-  simulate_scenario(sc, hydro_level("--external", a.external), hydro_level("--internal", a.internal),
-                    a.csv || sc.csv, true);
+  AnalysisOptions opt;
+  opt.external = hydro_level("--external", a.external);
+  opt.internal = hydro_level("--internal", a.internal);
+  const OpenedHydro hydro = open_hydro(sc.model, opt.external, opt.internal, a.hydro);
+  simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true);
+  store_hydro(hydro);  // the kernel's B(omega) included
   if (a.verify) return run_verify(sc.output_file, spectral::VerifyRequest{}, false);
   return 0;
 }
 
 }  // namespace
 
-void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel internal, bool csv_too,
-                       bool report) {
+void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
+                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report) {
   // [waves]: every check before the heavy work (waves/WaveHistory).
   const waves::WavePlan wave_plan =
       waves::plan_waves(sc.waves, sc.model, name_of(sc.simulation.radiation, kRadiationNames),
                         sc.simulation.duration, sc.simulation.sample_interval);
   for (const auto& w : wave_plan.warnings) std::cerr << "warning: " << w << "\n";
-  AnalysisOptions opt;
-  opt.external = external;
-  opt.internal = internal;
-  EigenAnalysis an(sc.model, opt);
+  EigenAnalysis an(sc.model, opt, std::move(hydro));
   TimeDomainModel td = build_time_domain(an, sc);
   const int reported_modes = std::min(td.modes, 12);
   std::vector<Mode> coupled = an.coupled_modes(reported_modes);
@@ -90,6 +95,7 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
   IntegrationResult res = integrate(td.system, td.q0, td.v0, set, on_sample);
   if (progress) std::cerr << "\n";
   SimulationRecord rec = record_samples(td, res);
+  const GlobalError ge = measure_global_error(td.system, td.q0, td.v0, set, res, td.tip_displacement);
   std::function<void(Hdf5File&)> extra;
   if (wave_history) {
     std::vector<Eigen::VectorXd> velocity;
@@ -101,8 +107,8 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
   {
     // HDF5 (Debian's serial build) is not thread-safe: campaign threads write one file at a time.
     std::lock_guard<std::mutex> lock(hdf5_mutex());
-    write_simulation(sc.output_file, sc, an, td, res, rec, coupled, name_of(sim.integrator, kIntegratorNames),
-                     set, extra);
+    write_simulation(sc.output_file, sc, an, td, res, rec, coupled, heave_eigen(an),
+                     name_of(sim.integrator, kIntegratorNames), set, ge, extra);
   }
   if (csv_too) {
     std::string csv = sc.output_file;
@@ -113,6 +119,10 @@ void simulate_scenario(const Scenario& sc, HydroLevel external, HydroLevel inter
     std::cout << fmt::format("{}: {} samples to t = {:.3f} s, {} retained modes, radiation {}, {} -> {}\n",
                              sc.name, rec.time.size(), res.last_good_time, td.modes,
                              name_of(sim.radiation, kRadiationNames), res.stats.describe(), sc.output_file);
+  if (report && ge.available)
+    std::cout << fmt::format(
+        "global error against the exact propagator: {:.3g} of the peak tip displacement ({} sample times)\n",
+        ge.max_relative, ge.times.size());
   if (!res.ok)
     throw NumericalError(res.message + " (last good time " + std::to_string(res.last_good_time) +
                          " s; the samples up to then are in " + sc.output_file + ")");
@@ -132,6 +142,7 @@ void register_simulate(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_flag("--verify", args->verify, "run the spectral check (verify) on the output file at the end");
   cmd->add_option("--external", args->external, "external sea-water level: strip | trefftz");
   cmd->add_option("--internal", args->internal, "contained-liquid level: strip | trefftz");
+  ModelOptions::add_hydro_options(cmd, args->hydro);
   runners.push_back({cmd, [args] { return run_simulate(*args); }});
 }
 
