@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
 #include "support/CliRun.hpp"
+#include "support/StructuralPeriods.hpp"
 
 using namespace monotower;
 namespace fs = std::filesystem;
@@ -24,20 +24,8 @@ const fs::path kTableModel = kModels / "import-examples" / "stepped-tower-table.
 const fs::path kTableFile = kModels / "import-examples" / "stepped-tower-sections.csv";
 constexpr double kTableEqualsTube = 1e-10;  // issue 13, item 6
 
-std::vector<double> periods(const Model& m, int count = 4) {
-  AnalysisOptions o;
-  o.modes = count;
-  EigenAnalysis an(m, o);
-  std::vector<double> t;
-  for (const auto& mode : an.structural_modes(count)) t.push_back(mode.period);
-  return t;
-}
-
-double worst_relative(const std::vector<double>& a, const std::vector<double>& b) {
-  double w = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) w = std::max(w, std::abs(a[i] - b[i]) / b[i]);
-  return w;
-}
+std::vector<double> periods(const Model& m) { return test_support::structural_periods(m, 4); }
+using test_support::worst_relative;
 
 // The CSV's columns as TOML arrays (the test's own reading: skip '#' lines, the header, split at commas;
 // the header is "z, mass_per_length, EI, rotary_inertia_per_length, outer_diameter").

@@ -14,6 +14,7 @@
 #include "model/ModelFile.hpp"
 #include "reference/HermiteBeam.hpp"
 #include "reference/SteppedBeam.hpp"
+#include "support/StructuralPeriods.hpp"
 
 using namespace monotower;
 
@@ -55,13 +56,7 @@ std::string stepped_tube(const std::vector<Tube>& pieces, const std::string& ext
 }
 
 std::vector<double> periods(const std::string& toml, int count) {
-  const Model m = load_model_text(toml, "stepped.toml");
-  AnalysisOptions o;
-  o.modes = count;
-  EigenAnalysis an(m, o);
-  std::vector<double> t;
-  for (const auto& mode : an.structural_modes(count)) t.push_back(mode.period);
-  return t;
+  return test_support::structural_periods(load_model_text(toml, "stepped.toml"), count);
 }
 
 std::vector<double> exact_periods(const std::vector<reference::BeamSegment>& segs, int count, double smax) {
@@ -77,11 +72,7 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-double worst_relative(const std::vector<double>& a, const std::vector<double>& b) {
-  double w = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) w = std::max(w, std::abs(a[i] - b[i]) / b[i]);
-  return w;
-}
+using test_support::worst_relative;
 
 const std::vector<Tube> kTwoSegments = {{40.0, 3.0, 2.9, 7850.0, 2.1e11}, {100.0, 2.5, 2.45, 8500.0, 2.0e11}};
 const char* kElements =
