@@ -1,11 +1,13 @@
 // Waves in the time domain (issue 11): spectra against DNV-RP-C205 closed forms, the synthesis against an
 // independent direct sum and Parseval, a regular wave's steady state and an irregular run's spectrum against
 // the transfer function stored by simulate (verify --waves), the energy balance with waves, and bad input.
+#include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
@@ -154,11 +156,18 @@ TEST_CASE("Wave synthesis: FFT sum equals the direct sum, Parseval and the spect
 TEST_CASE("Regular waves: steady state equals the transfer function, away from and at resonance",
           "[waves][cli]") {
   // verify --waves: amplitude 0.5 %, phase 1 deg (issue 11). Draugen Tc1 = 4.20 s (state-space radiation).
-  for (const auto& [name, period, duration] : std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"regular-10s", "10.0", "400.0"}, {"regular-resonance", "4.2", "600.0"}}) {
+  // The 10-s case with the strip producer, the resonant one with the Trefftz producer (the default), and
+  // the 10-s one through the exact propagator (the force linear between its grid samples).
+  using Case = std::tuple<std::string, std::string, std::string, std::string, std::string>;
+  for (const auto& [name, period, duration, producer, integrator] :
+       std::vector<Case>{{"regular-10s", "10.0", "400.0", "strip", "cvode-bdf"},
+                         {"regular-resonance", "4.2", "600.0", "trefftz", "cvode-bdf"},
+                         {"regular-exact", "10.0", "400.0", "trefftz", "exact"}}) {
     const fs::path p = scenario(name, "draugen-regular-wave.toml",
                                 {{"period = 10.0 ", "period = " + period + " "},
-                                 {"duration = 800.0 ", "duration = " + duration + " "}});
+                                 {"duration = 800.0 ", "duration = " + duration + " "},
+                                 {"excitation = \"trefftz\"", "excitation = \"" + producer + "\""},
+                                 {"integrator = \"cvode-bdf\"", "integrator = \"" + integrator + "\""}});
     const cli_run::Run sim = cli_run::run("simulate", p);
     INFO(sim.err);
     REQUIRE(sim.code == 0);
@@ -183,6 +192,77 @@ TEST_CASE("Regular waves: steady state equals the transfer function, away from a
   }
 }
 
+TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer functions",
+          "[waves][cli][trefftz][loads]") {
+  // waves.excitation = "trefftz" drives the run with the Haskind X(omega) of the matched radiation solve,
+  // the X that `rao` uses with the exact A(omega), B(omega). No structural damping (rao has none), T = 10 s
+  // (away from Tc1 = 4.2 s), modes down to 0.05 s (15 retained: the base loads of a truncated modal
+  // model converge with the cut-off, README "Section loads in the time domain"). The steady state fitted
+  // here, y = A cos wt + B sin wt + C over the whole periods of the last third, of the tip displacement
+  // and of /loads/base_shear and /loads/overturning_moment must equal a * H(omega) of `rao` within the
+  // tolerance of the strip test above (verify --waves: 0.5 %, 1 deg); what separates them is the
+  // state-space fit of A, B and the modal truncation.
+  const double period = 10.0, a = 2.5, w = 2 * kPi / period;  // H = 5 m in draugen-regular-wave.toml
+  const fs::path p = scenario("regular-trefftz", "draugen-regular-wave.toml",
+                              {{"structural_ratio = 0.01", "structural_ratio = 0.0"},
+                               {"mode_cutoff_period = 0.2", "mode_cutoff_period = 0.05"},
+                               {"duration = 800.0 ", "duration = 300.0 "}});
+  const cli_run::Run sim = cli_run::run("simulate", p);
+  INFO(sim.err);
+  REQUIRE(sim.code == 0);
+  Hdf5Reader f(output_of(p).string());
+  CHECK(f.attribute_string("/wave/elevation", "excitation") == "trefftz");
+  CHECK(f.units("/loads/base_shear") == "N");
+  CHECK(f.units("/loads/overturning_moment") == "N m");
+  const auto t = f.read("/time");
+  const double start = t.back() - period * std::floor(t.back() / 3 / period);
+  auto fitted = [&](const std::string& dataset) {
+    const auto y = f.read(dataset);
+    Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < start) continue;
+      const Eigen::Vector3d row(std::cos(w * t[i]), std::sin(w * t[i]), 1.0);
+      n += row * row.transpose();
+      rhs += row * y[i];
+    }
+    const Eigen::Vector3d c = n.ldlt().solve(rhs);
+    return std::complex<double>(c(0) / a, c(1) / a);  // Re{z e^{-i w t}} = Re z cos + Im z sin
+  };
+  // rao on a copy of the model: cli_run writes MODEL.out / MODEL.err beside its input.
+  const fs::path csv = cli_run::work_dir("test_waves_files") / "rao-10s.csv";
+  const fs::path model = cli_run::work_dir("test_waves_files") / "draugen.toml";
+  fs::copy_file(fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml", model,
+                fs::copy_options::overwrite_existing);
+  const cli_run::Run rao = cli_run::run(
+      "rao", model,
+      {"--omega-from", std::to_string(w), "--omega-to", "1.0", "--count", "1", "-o", csv.string()});
+  INFO(rao.err);
+  REQUIRE(rao.code == 0);
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  std::vector<double> v;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  REQUIRE(v.size() >= 10);
+  // CSV columns: tip 2-3, base shear 6-7, overturning moment 8-9 (Re, Im).
+  for (const auto& [dataset, column] : std::vector<std::pair<std::string, std::size_t>>{
+           {"/tip/displacement", 2}, {"/loads/base_shear", 6}, {"/loads/overturning_moment", 8}}) {
+    const std::complex<double> sim_h = fitted(dataset), rao_h(v[column], v[column + 1]);
+    INFO(dataset << ": fitted " << sim_h << " rao " << rao_h);
+    CHECK(std::abs(std::abs(sim_h) / std::abs(rao_h) - 1) < 0.005);
+    CHECK(std::abs(std::arg(sim_h / rao_h)) * 180 / kPi < 1.0);
+  }
+  // verify --waves checks the same loads against the integrated system's transfer function.
+  const cli_run::Run check = cli_run::run("verify --waves", output_of(p));
+  INFO(check.out);
+  CHECK(check.code == 0);
+  CHECK(check.out.find("base_shear") != std::string::npos);
+  CHECK(check.out.find("overturning_moment") != std::string::npos);
+}
+
 TEST_CASE("Irregular waves: response std and Welch spectrum against |H|^2 S", "[waves][cli]") {
   // One hour, modes above 0.5 s (9 of them): verify --waves applies its own statistical limits (3 standard
   // errors of the sample variance; 3 / sqrt(K B_eff) per Welch band).
@@ -199,7 +279,7 @@ TEST_CASE("Irregular waves: response std and Welch spectrum against |H|^2 S", "[
   CHECK(v.out.find("Welch") != std::string::npos);
 }
 
-TEST_CASE("Wave bad input: exit 2 and one line; breaking waves warn", "[waves][input]") {
+TEST_CASE("Wave bad input: exit 2 and one line, breaking waves warn", "[waves][input]") {
   using cli_run::check_bad_input;
   auto bad = [](const std::string& name, const std::string& base,
                 const std::vector<std::pair<std::string, std::string>>& e,
@@ -217,6 +297,17 @@ TEST_CASE("Wave bad input: exit 2 and one line; breaking waves warn", "[waves][i
       {"waves.gamma", "[1, 7]"});
   bad("no-water", "draugen-regular-wave.toml", {{"radiation = \"state-space\"", "radiation = \"none\""}},
       {"simulation.radiation", "none", "waves"});
+  bad("tp-zero", "draugen-jonswap.toml", {{"tp = 14.0 ", "tp = 0.0 "}}, {"waves.tp", "> 0"});
+  bad("excitation-unknown", "draugen-regular-wave.toml",
+      {{"excitation = \"trefftz\"", "excitation = \"panel\""}},
+      {"waves.excitation", "\"panel\"", "\"strip\", \"trefftz\""});
+  // The strip producer has the same frequency table as the Trefftz one (0.52 .. 314 s).
+  bad("period-range-strip", "draugen-regular-wave.toml",
+      {{"period = 10.0 ", "period = 0.3 "}, {"excitation = \"trefftz\"", "excitation = \"strip\""}},
+      {"waves.period", "0.3", "outside the excitation table"});
+  bad("no-sea", "draugen-regular-wave.toml",
+      {{"[waves]", "[model_overrides]\n\"environment.sea_depth\" = 0.0\n\n[waves]"}},
+      {"waves.kind", "no sea", "waves need water"});
   // Elevation records: the message names the data file, the row and the rule.
   const fs::path dir = cli_run::work_dir("test_waves_files");
   auto record = [&](const std::string& name, const std::string& csv,
@@ -263,4 +354,17 @@ TEST_CASE("Wave bad input: exit 2 and one line; breaking waves warn", "[waves][i
   CHECK(r.code == 0);
   CHECK(r.err.find("warning:") != std::string::npos);
   CHECK(r.err.find("breaking limit") != std::string::npos);
+  // An irregular sea: Hs against lambda(Tp) (Hs = 20 m, Tp = 8 s: H / lambda = 0.20 > 0.142); frozen
+  // radiation keeps the run short.
+  const fs::path steep_sea = scenario("breaking-sea", "draugen-jonswap.toml",
+                                      {{"hs = 12.0 ", "hs = 20.0 "},
+                                       {"tp = 14.0 ", "tp = 8.0 "},
+                                       {"duration = 10800.0 ", "duration = 2.0 "},
+                                       {"radiation = \"state-space\"", "radiation = \"frozen\""}});
+  const cli_run::Run rs = cli_run::run("simulate", steep_sea);
+  INFO(rs.err);
+  CHECK(rs.code == 0);
+  CHECK(rs.err.find("warning:") != std::string::npos);
+  CHECK(rs.err.find("waves.hs") != std::string::npos);
+  CHECK(rs.err.find("breaking limit") != std::string::npos);
 }

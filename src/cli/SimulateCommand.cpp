@@ -10,18 +10,20 @@
 #include "core/Errors.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
-#include "hydro/StripExcitation.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/HydroCache.hpp"
+#include "output/LoadsOutput.hpp"
 #include "output/SimulationOutput.hpp"
 #include "output/WaveOutput.hpp"
 #include "scenario/Scenario.hpp"
 #include "scenario/ScenarioLimits.hpp"
 #include "spectral/VerificationFile.hpp"
+#include "statespace/BaseLoads.hpp"
 #include "statespace/IntegratorChoice.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
 #include "timedomain/GlobalError.hpp"
+#include "waves/WaveExcitationTable.hpp"
 #include "waves/WaveHistory.hpp"
 
 namespace monotower {
@@ -72,12 +74,11 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   std::shared_ptr<const waves::WaveHistory> wave_history;
   Eigen::MatrixXcd wave_excitation;
   if (sc.waves.kind != WaveKind::None) {
-    // X(omega) from the strip producer (waves.excitation = "strip") on the table grid of the components.
-    const ExcitationCoefficients x =
-        strip_excitation(an.geometry(), an.basis(), waves::excitation_table_grid(wave_plan));
+    // X(omega) from the producer of waves.excitation on the table grid of the components.
+    const ExcitationCoefficients x = waves::wave_excitation_table(wave_plan, an.geometry(), an.basis());
     wave_excitation = waves::excitation_at_components(wave_plan, x);
     wave_history = std::make_shared<const waves::WaveHistory>(waves::synthesise(wave_plan, x));
-    add_wave_force(td, wave_history);
+    add_wave_force(td, wave_history, sc.simulation.integrator == IntegratorKind::Exact);
     for (const auto& n : wave_plan.notes) std::cerr << "waves: " << n << "\n";
   }
 
@@ -96,13 +97,19 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   if (progress) std::cerr << "\n";
   SimulationRecord rec = record_samples(td, res);
   const GlobalError ge = measure_global_error(td.system, td.q0, td.v0, set, res, td.tip_displacement);
-  std::function<void(Hdf5File&)> extra;
+  // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
+  const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
+  const BaseLoadRecord base_loads = record_base_loads(base_rows, res);
+  std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) { write_base_loads(f, base_rows, base_loads); };
   if (wave_history) {
     std::vector<Eigen::VectorXd> velocity;
     for (const auto& smp : res.samples) velocity.push_back(smp.qd);
     auto wave_record = std::make_shared<WaveRunRecord>(
-        record_waves(td, wave_plan, *wave_history, wave_excitation, rec.time, velocity));
-    extra = [&wave_plan, wave_record](Hdf5File& f) { write_wave_output(f, wave_plan, *wave_record); };
+        record_waves(td, wave_plan, *wave_history, wave_excitation, rec.time, velocity, base_rows));
+    extra = [&, wave_record](Hdf5File& f) {
+      write_base_loads(f, base_rows, base_loads);
+      write_wave_output(f, wave_plan, *wave_record);
+    };
   }
   {
     // HDF5 (Debian's serial build) is not thread-safe: campaign threads write one file at a time.

@@ -17,7 +17,7 @@ void write_wave_output(Hdf5File& f, const waves::WavePlan& plan, const WaveRunRe
                                                      : "elevation";
   f.write("/wave/elevation", r.elevation, "m", "wave elevation at the tower axis (incident wave, ramped)");
   f.attribute("/wave/elevation", "kind", std::string(kind));
-  f.attribute("/wave/elevation", "excitation", s.excitation);
+  f.attribute("/wave/elevation", "excitation", std::string(name_of(s.excitation, kWaveExcitationNames)));
   f.attribute("/wave/elevation", "ramp", s.ramp);
   f.attribute("/wave/elevation", "force_grid_dt", plan.dt);
   std::string notes;
@@ -43,7 +43,10 @@ void write_wave_output(Hdf5File& f, const waves::WavePlan& plan, const WaveRunRe
   f.write("/wave/force/heave",
           std::vector<double>(r.force.col(r.force.cols() - 1).data(),
                               r.force.col(r.force.cols() - 1).data() + r.force.rows()),
-          "N", "vertical wave excitation force (Froude-Krylov on the horizontal areas)");
+          "N",
+          s.excitation == WaveExcitationKind::Strip
+              ? "vertical wave excitation force (Froude-Krylov on the horizontal areas)"
+              : "vertical wave excitation force (Haskind relation of the heave radiation solve)");
   f.write("/wave/work", r.work, "J", "work done by the wave force on the integrated system");
   f.write("/wave/components/omega", std::vector<double>(r.omega.data(), r.omega.data() + r.omega.size()),
           "rad/s", "component frequencies");

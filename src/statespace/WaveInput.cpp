@@ -3,6 +3,7 @@
 
 #include <complex>
 
+#include "timedomain/LoadSignal.hpp"
 #include "timedomain/RadiationStateSpace.hpp"
 #include "timedomain/RetardationKernel.hpp"
 
@@ -17,13 +18,24 @@ Eigen::MatrixXd wave_input_matrix(const TimeDomainModel& td) {
   return fw;
 }
 
-void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history) {
+void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
+                    bool piecewise_linear) {
   const Eigen::MatrixXd fw = wave_input_matrix(td);
   const Eigen::Index n = fw.rows(), p = td.system.F.cols();
   Eigen::MatrixXd f(n, p + fw.cols());
   if (p > 0) f.leftCols(p) = td.system.F;
   f.rightCols(fw.cols()) = fw;
   td.system.F = f;
+  if (piecewise_linear) {
+    std::vector<double> t(static_cast<std::size_t>(history->samples()));
+    for (Eigen::Index n = 0; n < history->samples(); ++n) t[static_cast<std::size_t>(n)] = history->time(n);
+    for (Eigen::Index k = 0; k < fw.cols(); ++k) {
+      const Eigen::VectorXd row = history->force.row(k).transpose();
+      td.system.u.push_back(
+          LoadSignal::piecewise_linear(t, std::vector<double>(row.data(), row.data() + row.size())));
+    }
+    return;
+  }
   for (Eigen::Index k = 0; k < fw.cols(); ++k)
     td.system.u.push_back([history, k](double t) { return history->at(k, t); });
 }
@@ -56,7 +68,8 @@ Eigen::MatrixXcd wave_transfer(const TimeDomainModel& td, const Eigen::VectorXd&
 
 WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
                            const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity) {
+                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity,
+                           const BaseLoadRows& base) {
   WaveRunRecord r;
   const Eigen::Index rows = history.force.rows(), ns = static_cast<Eigen::Index>(time.size());
   const Eigen::MatrixXd fw = wave_input_matrix(td);
@@ -94,6 +107,19 @@ WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& pla
   acc.description = "tower-top acceleration per metre of wave amplitude (-omega^2 x displacement)";
   acc.value = -(w2.cast<std::complex<double>>().array() * acc.value.array()).matrix();
   r.transfer.push_back(acc);
+  if (base.available) {
+    WaveTransferChannel shear{
+        "base_shear", "N/m", "base shear from the soil reactions per metre of wave amplitude", {}};
+    WaveTransferChannel moment{
+        "overturning_moment",
+        "N m/m",
+        "overturning moment about the seabed point O from the soil reactions per metre "
+        "of wave amplitude",
+        {}};
+    base_load_transfer(base, plan.omega, q, shear.value, moment.value);
+    r.transfer.push_back(shear);
+    r.transfer.push_back(moment);
+  }
   return r;
 }
 
