@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "core/Errors.hpp"
+#include "support/DampedForcedSystem.hpp"
 #include "support/HistoryError.hpp"
 #include "support/ModalReference.hpp"
 #include "timedomain/ExactPropagator.hpp"
@@ -59,16 +60,11 @@ TEST_CASE("exact propagator: undamped free decay equals the modal solution to 1e
 TEST_CASE("exact propagator: damped system under a switched-on sinusoid equals the modal solution",
           "[exact]") {
   const DampedForcedCase c;
-  const ModalSystem& s = c.s;
-  const double ra = c.ra, rb = c.rb, Om = c.Om;
+  const double Om = c.Om;
   const VectorXd &q0 = c.q0, &v0 = c.v0, &F = c.F;
   const ModalReference ref = c.reference();
-  LinearSystem sys;
-  sys.M = s.M;
-  sys.K = s.K;
-  sys.C = ra * s.M + rb * s.K;
-  sys.F = F;
-  sys.u = {LoadSignal::pieces({{0.0, 1e9, 0, 0, 1.0, 0}}, Om)};  // sin(Om t) from t = 0
+  // sin(Om t) from t = 0, as an exact piece.
+  const LinearSystem sys = damped_forced_system(c, LoadSignal::pieces({{0.0, 1e9, 0, 0, 1.0, 0}}, Om));
   const IntegrationResult r = integrate(sys, q0, v0, exact_settings(60.0, 0.01));
   REQUIRE(r.ok);
   const double err = history_error(r.samples, [&](double t) { return ref.q(t); });

@@ -13,6 +13,7 @@
 
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
+#include "support/DampedForcedSystem.hpp"
 #include "support/HistoryError.hpp"
 #include "support/ModalReference.hpp"
 #include "timedomain/EnergyBalance.hpp"
@@ -244,15 +245,10 @@ TEST_CASE("Rayleigh-damped forced system matches the exact solution, energy bala
   constexpr double kRelTol = 1e-6, kBalanceTol = 1e-5;
   const DampedForcedCase c;
   const ModalSystem& s = c.s;
-  const double ra = c.ra, rb = c.rb, Om = c.Om;
+  const double Om = c.Om;
   const VectorXd &q0 = c.q0, &v0 = c.v0, &F = c.F;
   const ModalReference ref = c.reference();
-  LinearSystem sys;
-  sys.M = s.M;
-  sys.K = s.K;
-  sys.C = ra * s.M + rb * s.K;
-  sys.F = F;
-  sys.u = {[Om](double t) { return std::sin(Om * t); }};
+  const LinearSystem sys = damped_forced_system(c, [Om](double t) { return std::sin(Om * t); });
   IntegratorSettings o;
   o.rtol = 1e-10;
   o.atol = 1e-12;
