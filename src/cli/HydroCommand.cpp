@@ -18,26 +18,22 @@ namespace {
 
 struct HydroArgs {
   ModelOptions model;
-  double from = 0.1, to = 6.0;
-  int count = 60;
+  OmegaGrid grid;  // 0.1 .. 6 rad/s, 60 frequencies
   std::string output = "output/hydro.h5";
 };
 
 int run_hydro(const HydroArgs& a) {
-  if (!(a.from > 0) || !(a.to > a.from))
-    throw InputError("--omega-from/--omega-to", "omega", fmt::format("{} .. {}", a.from, a.to),
-                     "need 0 < omega-from < omega-to (rad/s)");
+  const std::vector<double> grid = a.grid.values(a.model.path);
   Model model = load_model(a.model.path, a.model.overrides());
   // The file is the database format (issue 10): the panels over [from, to] plus the samples on the
   // requested grid, both from the model's database (--hydro, the cache or computed).
   const OpenedHydro hydro = a.model.open_hydro_for(model);
   const HydroDatabase& db = *hydro.database;
-  db.fill(a.from, a.to);
+  db.fill(grid.front(), grid.back());
   std::vector<double> omega;
   std::vector<Eigen::MatrixXd> added, damping;
   std::vector<double> a33, b33;
-  for (int i = 0; i < a.count; ++i) {
-    const double w = a.count == 1 ? a.from : a.from + (a.to - a.from) * i / (a.count - 1);
+  for (double w : grid) {
     const HydroSample s = db.sample(w);
     omega.push_back(w);
     added.push_back(s.A);
@@ -63,7 +59,7 @@ int run_hydro(const HydroArgs& a) {
   std::cout << fmt::format(
       "wrote {} ({} frequencies, Q = {}, external level {}; database key {} from {}, {} panels, {} fresh "
       "solves)\n",
-      a.output, a.count, db.added_mass_infinity().rows(), name_of(db.level(), kHydroLevelNames), db.key(),
+      a.output, grid.size(), db.added_mass_infinity().rows(), name_of(db.level(), kHydroLevelNames), db.key(),
       hydro.origin, db.panels().size(), db.fresh_solves());
   return 0;
 }
@@ -75,11 +71,7 @@ void register_hydro(CLI::App& app, std::vector<CommandRunner>& runners) {
   CLI::App* cmd =
       app.add_subcommand("hydro", "added mass A(omega) and damping B(omega) over the basis (HDF5)");
   args->model.add_to(cmd);
-  cmd->add_option("--omega-from", args->from, "first angular frequency, rad/s");
-  cmd->add_option("--omega-to", args->to, "last angular frequency, rad/s");
-  cmd->add_option("--count", args->count,
-                  "number of frequencies (at most 10000: ~25 ms of Trefftz solves each)")
-      ->check(CLI::Range(1, 10000));
+  args->grid.add_to(cmd, 10000, "number of frequencies (at most 10000: ~25 ms of Trefftz solves each)");
   cmd->add_option("-o,--output", args->output, "HDF5 file");
   runners.push_back({cmd, [args] { return run_hydro(*args); }});
 }

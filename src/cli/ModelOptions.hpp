@@ -1,10 +1,12 @@
 #pragma once
 // The options every model-reading command shares: MODEL, --set, --external, --internal.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
 #include "output/HydroCache.hpp"
@@ -18,6 +20,27 @@ inline HydroLevel hydro_level(const std::string& option, const std::string& text
     throw InputError(option, option.substr(2), "\"" + text + "\"", "must be one of \"strip\", \"trefftz\"");
   return level;
 }
+
+/// --omega-from, --omega-to, --count: a uniform angular-frequency grid (hydro, rao).
+struct OmegaGrid {
+  double from = 0.1, to = 6.0;  // rad/s
+  int count = 60;
+
+  void add_to(CLI::App* cmd, int max_count, const std::string& count_help) {
+    cmd->add_option("--omega-from", from, "first angular frequency, rad/s");
+    cmd->add_option("--omega-to", to, "last angular frequency, rad/s");
+    cmd->add_option("--count", count, count_help)->check(CLI::Range(1, max_count));
+  }
+  /// The grid (count == 1: from alone); InputError naming `file` unless 0 < from < to < inf.
+  std::vector<double> values(const std::string& file) const {
+    if (!(from > 0) || !(to > from) || !std::isfinite(to))
+      throw InputError(file, "--omega-from/--omega-to", number_text(from) + " .. " + number_text(to),
+                       "need 0 < omega-from < omega-to (rad/s)");
+    std::vector<double> w;
+    for (int i = 0; i < count; ++i) w.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+    return w;
+  }
+};
 
 struct ModelOptions {
   std::string path;

@@ -27,8 +27,7 @@ namespace {
 
 struct RaoArgs {
   ModelOptions model;
-  double from = 0.2, to = 3.0;
-  int count = 200;
+  OmegaGrid grid{0.2, 3.0, 200};
   std::string output = "output/rao.h5";
   bool dashpots = false;
   std::vector<double> heights;
@@ -85,15 +84,13 @@ Eigen::MatrixXd re_im(const Eigen::VectorXcd& v) {
 }
 
 int run_rao(const RaoArgs& a) {
-  if (!(a.from > 0) || !(a.to > a.from) || !std::isfinite(a.to))
-    throw InputError(a.model.path, "--omega-from/--omega-to", fmt::format("{} .. {}", a.from, a.to),
-                     "need 0 < omega-from < omega-to (rad/s)");
+  const std::vector<double> grid = a.grid.values(a.model.path);
   if (!ends_with(a.output, ".h5") && !ends_with(a.output, ".csv"))
     throw InputError(a.model.path, "-o", a.output, "must end in .h5 or .csv");
   WaveSettings sea;
   if (!a.sea_state.empty()) sea = parse_sea_state(a.sea_state, a.model.path);
-  if (!a.sea_state.empty() && a.count < 2)
-    throw InputError(a.model.path, "--count", std::to_string(a.count),
+  if (!a.sea_state.empty() && a.grid.count < 2)
+    throw InputError(a.model.path, "--count", std::to_string(a.grid.count),
                      "--sea-state needs at least 2 frequencies");
   if (a.duration_set && a.sea_state.empty())
     throw InputError(a.model.path, "--duration", fmt::format("{}", a.duration), "needs --sea-state");
@@ -108,15 +105,13 @@ int run_rao(const RaoArgs& a) {
     throw InputError(a.model.path, "--soil-dashpots with soil.rigid", "true",
                      "dashpots need an elastic soil");
   EigenAnalysis an(model, a.model.analysis());
-  Eigen::VectorXd omega(a.count);
-  for (int i = 0; i < a.count; ++i)
-    omega(i) = a.count == 1 ? a.from : a.from + (a.to - a.from) * i / (a.count - 1);
+  const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(grid.data(), Eigen::Index(grid.size()));
   ResponseOptions ro;
   ro.soil_dashpots = a.dashpots;
   ro.heights = a.heights;
   const FrequencyResponse r = frequency_response(an, omega, ro);
   double eq = 0;  // the global-equilibrium check of the base loads
-  for (int k = 0; r.base_loads && k < a.count; ++k) {
+  for (int k = 0; r.base_loads && k < a.grid.count; ++k) {
     eq = std::max(eq, std::abs(r.base_shear(k) - r.base_shear_equilibrium(k)) /
                           std::max(std::abs(r.base_shear(k)), 1e-300));
     eq = std::max(eq, std::abs(r.overturning_moment(k) - r.overturning_moment_equilibrium(k)) /
@@ -129,8 +124,8 @@ int run_rao(const RaoArgs& a) {
   std::string sea_text;
   if (!a.sea_state.empty()) {
     const waves::WaveSpectrum spectrum(sea);
-    S.resize(a.count);
-    for (int k = 0; k < a.count; ++k) S(k) = spectrum.density(omega(k));
+    S.resize(a.grid.count);
+    for (int k = 0; k < a.grid.count; ++k) S(k) = spectrum.density(omega(k));
     wave_m0 = spectrum.moment(0);
     captured = spectral_moment(omega, S, 0) / wave_m0;
     channels = sea_state_channels(r, a.heights);
@@ -154,7 +149,7 @@ int run_rao(const RaoArgs& a) {
     if (!channels.empty()) s += ",wave_spectrum_m2s";
     for (const auto& c : channels) s += ",S_" + c.name;
     s += "\n";
-    for (int k = 0; k < a.count; ++k) {
+    for (int k = 0; k < a.grid.count; ++k) {
       s += fmt::format(
           "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
           "{:.10g},{:.10g},{:.10g},{:.10g}",
@@ -247,7 +242,7 @@ int run_rao(const RaoArgs& a) {
     f.commit();
   }
   std::cout << fmt::format("wrote {} ({} frequencies {:.4g}..{:.4g} rad/s, Q = {}, Q_s = {}); ", a.output,
-                           a.count, a.from, a.to, an.basis().size(), an.sloshing().count());
+                           a.grid.count, a.grid.from, a.grid.to, an.basis().size(), an.sloshing().count());
   if (r.base_loads)
     std::cout << fmt::format("base loads: soil reactions = global equilibrium to {:.2e}\n", eq);
   else
@@ -267,7 +262,7 @@ int run_rao(const RaoArgs& a) {
       std::cerr << fmt::format(
           "warning: only {:.2f} % of the wave variance lies on the rao grid {:g}..{:g} "
           "rad/s: widen --omega-from/--omega-to\n",
-          100 * captured, a.from, a.to);
+          100 * captured, a.grid.from, a.grid.to);
   }
   return 0;
 }
@@ -278,9 +273,7 @@ void register_rao(CLI::App& app, std::vector<CommandRunner>& runners) {
   auto args = std::make_shared<RaoArgs>();
   CLI::App* cmd = app.add_subcommand("rao", "transfer functions per unit wave amplitude (HDF5 or CSV)");
   args->model.add_to(cmd);
-  cmd->add_option("--omega-from", args->from, "first angular frequency, rad/s");
-  cmd->add_option("--omega-to", args->to, "last angular frequency, rad/s");
-  cmd->add_option("--count", args->count, "number of frequencies")->check(CLI::Range(1, 100000));
+  args->grid.add_to(cmd, 100000, "number of frequencies");
   cmd->add_option("-o,--output", args->output, "output file, .h5 or .csv");
   cmd->add_option(
       "--height", args->heights,
