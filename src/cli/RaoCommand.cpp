@@ -58,17 +58,14 @@ std::vector<SeaStateChannel> sea_state_channels(const FrequencyResponse& r,
                  "N m",
                  r.bending_moment.col(static_cast<int>(h)),
                  {}});
-  for (std::size_t h = 0; h < heights.size(); ++h)
-    if (heights[h] >= r.lowest_dry_section) {
-      c.push_back({fmt::format("section_shear_z{:g}", heights[h]),
-                   "N",
-                   r.section_shear.col(static_cast<int>(h)),
-                   {}});
-      c.push_back({fmt::format("section_moment_z{:g}", heights[h]),
-                   "N m",
-                   r.section_moment.col(static_cast<int>(h)),
-                   {}});
-    }
+  for (std::size_t h = 0; h < heights.size(); ++h) {  // dry and wet heights alike
+    c.push_back(
+        {fmt::format("section_shear_z{:g}", heights[h]), "N", r.section_shear.col(static_cast<int>(h)), {}});
+    c.push_back({fmt::format("section_moment_z{:g}", heights[h]),
+                 "N m",
+                 r.section_moment.col(static_cast<int>(h)),
+                 {}});
+  }
   return c;
 }
 
@@ -209,10 +206,11 @@ int run_rao(const RaoArgs& a) {
               "Re E I W''(z), count x heights (structural Ritz moment, README \"Section loads\")");
       f.write("/loads/bending_moment_imag", r.bending_moment.imag(), "N m/m", "Im E I W''(z)");
       f.write("/loads/section_shear_real", r.section_shear.real(), "N/m",
-              "Re shear by equilibrium of the part above z, count x heights (NaN below the dry limit)");
+              "Re shear by equilibrium of the part above z, count x heights (hydrodynamic rows of the "
+              "section test fields below the dry limit)");
       f.write("/loads/section_shear_imag", r.section_shear.imag(), "N/m", "Im section shear");
       f.write("/loads/section_moment_real", r.section_moment.real(), "N m/m",
-              "Re bending moment by equilibrium of the part above z (NaN below the dry limit)");
+              "Re bending moment by equilibrium of the part above z, about the section point");
       f.write("/loads/section_moment_imag", r.section_moment.imag(), "N m/m", "Im section moment");
       f.attribute("/loads/section_shear_real", "lowest_dry_section_m", r.lowest_dry_section);
     }

@@ -120,25 +120,34 @@ TrefftzExternal::TrefftzExternal(const TowerGeometry& geometry, const BeamBasis&
   a_inf_ = radiation(std::numeric_limits<double>::infinity()).added_mass;
 }
 
-Eigen::MatrixXd TrefftzExternal::mode_data(const std::vector<trefftz::Node>& nodes) const {
-  // (46c) times stretch: W on the wall, -face_sign r W'(l2) on the roof.
-  const int Q = basis_.size(), N = static_cast<int>(nodes.size());
-  Eigen::MatrixXd data(N, Q);
-  Eigen::VectorXd v, d1, d2, s1;
+Eigen::MatrixXd TrefftzExternal::mode_data(const std::vector<trefftz::Node>& nodes,
+                                           const ExtraFields* extra) const {
+  // (46c) times stretch: W on the wall, -face_sign r W'(l2) on the roof; appended fields alike (T, T').
+  const int Q = basis_.size(), E = extra ? extra->count : 0, N = static_cast<int>(nodes.size());
+  Eigen::MatrixXd data(N, Q + E);
+  Eigen::VectorXd v, d1, d2, s1, t(E);
   basis_.evaluate_all(model_.tower.caisson_height, v, s1, d2);  // xi'(l2) (C1: no side needed)
   for (int i = 0; i < N; ++i) {
     const auto& p = nodes[static_cast<std::size_t>(i)];
     if (p.face) {
-      data.row(i) = (-p.n_z * p.r) * s1.transpose();
+      data.row(i).head(Q) = (-p.n_z * p.r) * s1.transpose();
+      if (E > 0) {
+        extra->slope(p.z, t.data());
+        data.row(i).tail(E) = (-p.n_z * p.r) * t.transpose();
+      }
     } else {
       basis_.evaluate_all(p.z, v, d1, d2);
-      data.row(i) = v.transpose();
+      data.row(i).head(Q) = v.transpose();
+      if (E > 0) {
+        extra->value(p.z, t.data());
+        data.row(i).tail(E) = t.transpose();
+      }
     }
   }
   return data;
 }
 
-TrefftzExternal::Solved TrefftzExternal::solve(double omega) const {
+TrefftzExternal::Solved TrefftzExternal::solve(double omega, const ExtraFields* extra) const {
   using trefftz::Surface;
   if (!(omega >= 0.0)) throw NumericalError("TrefftzExternal: omega must be >= 0");
   const Surface surface = omega == 0.0        ? Surface::RigidLid
@@ -146,9 +155,9 @@ TrefftzExternal::Solved TrefftzExternal::solve(double omega) const {
                                               : Surface::Waves;
   trefftz::FunctionSet f(1, surface, omega, g_, d_, options_.q2, r3_);
   const double K = f.wave_number();
-  const auto nodes =
-      trefftz::wetted_surface(geometry_, options_.quadrature_points, options_.max_piece, f.max_rate(), K);
-  const Eigen::MatrixXd data = mode_data(nodes);
+  const auto nodes = trefftz::wetted_surface(geometry_, options_.quadrature_points, options_.max_piece,
+                                             f.max_rate(), K, extra);
+  const Eigen::MatrixXd data = mode_data(nodes, extra);
   const trefftz::Assembly a = trefftz::assemble(f, nodes);
   trefftz::GalerkinSolution sol = (options_.variant == "paper")
                                       ? trefftz::solve_galerkin_paper(a, f, data, options_.regularisation)
@@ -166,7 +175,7 @@ TrefftzExternal::Solved TrefftzExternal::solve(double omega) const {
   const Eigen::MatrixXcd F = trefftz::boundary_form(sol);
   const Eigen::MatrixXcd Z = -kPi * rho_ * 0.5 * (F + F.transpose());
   r.added_mass = Z.real();
-  const int Q = basis_.size();
+  const int Q = static_cast<int>(data.cols());
   r.damping = Eigen::MatrixXd::Zero(Q, Q);
   r.damping_far_field = Eigen::MatrixXd::Zero(Q, Q);
   r.far_field_amplitude = Eigen::VectorXcd::Zero(Q);
@@ -186,11 +195,17 @@ bool TrefftzExternal::matched() const {
   return options_.variant == "matched" && trefftz::MatchedSolver::applicable(geometry_);
 }
 
-RadiationResult TrefftzExternal::radiation(double omega) const {
-  if (!matched()) return solve(omega).result;
+RadiationResult TrefftzExternal::radiation(double omega) const { return radiation_of(omega, nullptr); }
+
+RadiationResult TrefftzExternal::radiation(double omega, const ExtraFields& extra) const {
+  return radiation_of(omega, &extra);
+}
+
+RadiationResult TrefftzExternal::radiation_of(double omega, const ExtraFields* extra) const {
+  if (!matched()) return solve(omega, extra).result;
   Eigen::VectorXd roof;
-  const auto [solver, res] = solve_matched(omega, roof);
-  const int Q = basis_.size();
+  const auto [solver, res] = solve_matched(omega, roof, extra);
+  const int Q = static_cast<int>(roof.size());
   RadiationResult r;
   r.omega = omega;
   r.wave_number = solver->exterior().wave_number();
@@ -213,23 +228,29 @@ RadiationResult TrefftzExternal::radiation(double omega) const {
 }
 
 std::pair<std::unique_ptr<trefftz::MatchedSolver>, trefftz::MatchedSolver::Result>
-TrefftzExternal::solve_matched(double omega, Eigen::VectorXd& roof) const {
+TrefftzExternal::solve_matched(double omega, Eigen::VectorXd& roof, const ExtraFields* extra) const {
   using trefftz::Surface;
   if (!(omega >= 0.0)) throw NumericalError("TrefftzExternal: omega must be >= 0");
   const Surface surface = omega == 0.0        ? Surface::RigidLid
                           : std::isinf(omega) ? Surface::ZeroPotential
                                               : Surface::Waves;
   auto solver = std::make_unique<trefftz::MatchedSolver>(geometry_, 1, surface, omega, options_.q2,
-                                                         options_.quadrature_points, options_.max_piece);
-  const int Q = basis_.size();
-  Eigen::VectorXd v, d1, d2;
-  basis_.evaluate_all(model_.tower.caisson_height, v, roof, d2);  // roof data -r xi_i'(l2): scale xi_i'(l2)
-  const auto wall = [this, Q, a = Eigen::VectorXd(), b = Eigen::VectorXd(), c = Eigen::VectorXd()](
+                                                         options_.quadrature_points, options_.max_piece,
+                                                         extra ? extra->breakpoints : std::vector<double>{});
+  const int Q = basis_.size(), E = extra ? extra->count : 0;
+  Eigen::VectorXd v, d1, d2, s1;
+  const double l2 = model_.tower.caisson_height;
+  basis_.evaluate_all(l2, v, s1, d2);  // roof data -r xi_i'(l2): scale xi_i'(l2)
+  roof.resize(Q + E);
+  roof.head(Q) = s1;
+  if (E > 0) extra->slope(l2, roof.data() + Q);  // and T_e'(l2) of the appended fields
+  const auto wall = [this, Q, extra, a = Eigen::VectorXd(), b = Eigen::VectorXd(), c = Eigen::VectorXd()](
                         double z, double* out) mutable {
     basis_.evaluate_all(z, a, b, c);
     for (int i = 0; i < Q; ++i) out[i] = a(i);  // (46c) times stretch: W on the walls
+    if (extra && extra->count > 0) extra->value(z, out + Q);
   };
-  auto res = solver->solve(wall, Q, roof);
+  auto res = solver->solve(wall, Q + E, roof);
   return {std::move(solver), std::move(res)};
 }
 

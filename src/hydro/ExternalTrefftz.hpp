@@ -28,6 +28,7 @@
 #include "basis/BeamBasis.hpp"
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/ExternalWater.hpp"
+#include "hydro/ExtraFields.hpp"
 #include "hydro/MatchedSolver.hpp"
 #include "hydro/TrefftzGalerkin.hpp"
 #include "hydro/WaveDispersion.hpp"
@@ -95,6 +96,11 @@ class TrefftzExternal final : public ExternalWater {
 
   /// A and B from one solve at omega > 0 (with every diagnostic); omega = 0 and +inf give the limits.
   RadiationResult radiation(double omega) const;
+  /// The same solve with `extra` fields appended as further data columns (ExtraFields.hpp): a result of size
+  /// Q + extra.count (the basis first), whose A, B (rows and columns of the fields) and far-field amplitudes
+  /// come from the one solve. The fields' breakpoints enter the wetted-surface quadrature, so the basis block
+  /// equals radiation(omega) exactly when none lies inside the wetted surface, else to quadrature accuracy.
+  RadiationResult radiation(double omega, const ExtraFields& extra) const;
   /// The curves of figures 4-5 on `points` uniform z in (0, d) (plus l2 from both sides) for basis
   /// function `function` (0-based) at omega (0 and +inf allowed).
   HydroProfile hydro_profile(int function, double omega, int points = 200) const;
@@ -104,11 +110,12 @@ class TrefftzExternal final : public ExternalWater {
 
  private:
   struct Solved;
-  Solved solve(double omega) const;
+  Solved solve(double omega, const ExtraFields* extra = nullptr) const;
+  RadiationResult radiation_of(double omega, const ExtraFields* extra) const;
   bool matched() const;  // variant "matched" on a geometry with a caisson roof
   std::pair<std::unique_ptr<trefftz::MatchedSolver>, trefftz::MatchedSolver::Result> solve_matched(
-      double omega, Eigen::VectorXd& roof) const;
-  Eigen::MatrixXd mode_data(const std::vector<trefftz::Node>& nodes) const;
+      double omega, Eigen::VectorXd& roof, const ExtraFields* extra = nullptr) const;
+  Eigen::MatrixXd mode_data(const std::vector<trefftz::Node>& nodes, const ExtraFields* extra) const;
 
   Model model_;
   TowerGeometry geometry_;

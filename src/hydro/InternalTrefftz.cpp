@@ -120,9 +120,9 @@ double bessel_i_scaled(int nu, double x) {
 }
 
 StokesJoukowskiTrefftz::StokesJoukowskiTrefftz(const TowerGeometry& geometry, const BeamBasis& basis, int q1,
-                                               int quadrature_points) {
+                                               int quadrature_points, const ExtraFields* extra) {
   const auto& m = geometry.model();
-  const int nq = basis.size();
+  const int nb = basis.size(), ne = extra ? extra->count : 0, nq = nb + ne;
   q1_ = std::max(q1, 0);
   const int nt = q1_ + 1;
   slope_h1_ = Eigen::VectorXd::Zero(nq);
@@ -139,7 +139,8 @@ StokesJoukowskiTrefftz::StokesJoukowskiTrefftz(const TowerGeometry& geometry, co
 
   double piece = m.discretisation.quadrature_max_piece;
   if (q1_ > 0) piece = std::min(piece, h_ / q1_);
-  const auto rule = composite_gauss(h1_, zf_, geometry.breakpoints(), std::max(quadrature_points, 2), piece);
+  const auto rule = composite_gauss(h1_, zf_, with_breakpoints(geometry.breakpoints(), extra),
+                                    std::max(quadrature_points, 2), piece);
   const std::size_t nodes = rule.nodes.size();
   diag_.wall_nodes = static_cast<int>(nodes);
 
@@ -153,9 +154,13 @@ StokesJoukowskiTrefftz::StokesJoukowskiTrefftz(const TowerGeometry& geometry, co
                          std::to_string(zf_));
   diag_.normalisation_radius = rho_;
 
-  Eigen::VectorXd v, d1, d2;
+  Eigen::VectorXd v, d1, d2, t(ne);
   basis.evaluate_all(h1_, v, d1, d2);
-  slope_h1_ = d1;
+  slope_h1_.head(nb) = d1;
+  if (ne > 0) {
+    extra->slope(h1_, t.data());
+    slope_h1_.tail(ne) = t;
+  }
 
   std::vector<double> s(static_cast<std::size_t>(nt)), ie1_rho(static_cast<std::size_t>(nt));
   for (int k = 1; k < nt; ++k) {
@@ -185,8 +190,12 @@ StokesJoukowskiTrefftz::StokesJoukowskiTrefftz(const TowerGeometry& geometry, co
     // dP/dn sqrt(1+R'^2) = P_r - R' P_z = xi'(h1) [(zeta^2 - 3 R^2/4) - 2 R' zeta R] / (2h)   (65b)
     pnorm[a] = ((zeta * zeta - 0.75 * R * R) - 2.0 * Rp * zeta * R) / (2.0 * h_);
     basis.evaluate_all(z, v, d1, d2);
-    xi.col(col) = v;
-    data.col(col) = v - slope_h1_ * pnorm[a];
+    xi.col(col).head(nb) = v;
+    if (ne > 0) {
+      extra->value(z, t.data());
+      xi.col(col).tail(ne) = t;
+    }
+    data.col(col) = xi.col(col) - slope_h1_ * pnorm[a];
     M.noalias() += (w * R) * phi.col(col) * dphi.col(col).transpose();    // (65a): row n tests, column k
     rhs.noalias() += (w * R) * phi.col(col) * data.col(col).transpose();  // (65b)
   }
@@ -336,14 +345,14 @@ Eigen::VectorXd StokesJoukowskiTrefftz::lid_projections_green(double K) const {
 
 InternalLiquid internal_trefftz(const TowerGeometry& geometry, const BeamBasis& basis,
                                 const SloshingModes& modes, int q1, int quadrature_points,
-                                TrefftzDiagnostics* diagnostics) {
+                                TrefftzDiagnostics* diagnostics, const ExtraFields* extra) {
   const auto& m = geometry.model();
-  const int nq = basis.size(), ns = modes.count();
+  const int nq = basis.size() + (extra ? extra->count : 0), ns = modes.count();
   InternalLiquid out;
   out.level = HydroLevel::Trefftz;
   out.added_mass = Eigen::MatrixXd::Zero(nq, nq);
   out.coupling = Eigen::MatrixXd::Zero(ns, nq);
-  StokesJoukowskiTrefftz t(geometry, basis, q1, quadrature_points);
+  StokesJoukowskiTrefftz t(geometry, basis, q1, quadrature_points, extra);
   TrefftzDiagnostics diag = t.diagnostics();
   if (!t.empty()) {
     const double rho = m.tower.liquid_density;

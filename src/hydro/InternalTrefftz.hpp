@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "hydro/ExtraFields.hpp"
 #include "hydro/InternalLiquid.hpp"
 
 namespace monotower {
@@ -43,9 +44,10 @@ class StokesJoukowskiTrefftz {
  public:
   /// q1 >= 0; quadrature_points Gauss points per piece of L1 (pieces at most h / q1 and
   /// discretisation.quadrature_max_piece long, split at the geometry breakpoints). An empty shaft gives
-  /// an empty solution (every potential 0).
-  StokesJoukowskiTrefftz(const TowerGeometry& geometry, const BeamBasis& basis, int q1,
-                         int quadrature_points);
+  /// an empty solution (every potential 0). `extra` appends fields after the basis functions (their wall
+  /// data T, bottom slope T'(h1); their breakpoints split L1): size() is then Q + extra->count.
+  StokesJoukowskiTrefftz(const TowerGeometry& geometry, const BeamBasis& basis, int q1, int quadrature_points,
+                         const ExtraFields* extra = nullptr);
 
   bool empty() const { return empty_; }
   int size() const { return static_cast<int>(slope_h1_.size()); }  // Q
@@ -88,10 +90,12 @@ class StokesJoukowskiTrefftz {
 };
 
 /// The trefftz level of InternalLiquid: added mass (Q x Q, kg) and D (Q_s x Q, kg/m). An empty shaft
-/// gives zero matrices. `diagnostics`, when given, receives the solve's diagnostics.
+/// gives zero matrices. `diagnostics`, when given, receives the solve's diagnostics. `extra` appends fields
+/// (ExtraFields.hpp): the matrices are then (Q + E) x (Q + E) and Q_s x (Q + E), the basis first.
 InternalLiquid internal_trefftz(const TowerGeometry& geometry, const BeamBasis& basis,
                                 const SloshingModes& modes, int q1, int quadrature_points,
-                                TrefftzDiagnostics* diagnostics = nullptr);
+                                TrefftzDiagnostics* diagnostics = nullptr,
+                                const ExtraFields* extra = nullptr);
 
 /// e^{-x} I_nu(x) for nu = 0, 1, 2 and x >= 0: orders 0 and 1 from waves::bessel_i01_scaled, order 2 by
 /// the recurrence (std::cyl_bessel_i below x = 2); relative accuracy about 1e-15 (2e-15 for nu = 2).

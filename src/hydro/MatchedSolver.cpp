@@ -40,6 +40,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
@@ -73,7 +74,7 @@ bool MatchedSolver::applicable(const TowerGeometry& g) {
 }
 
 MatchedSolver::MatchedSolver(const TowerGeometry& geometry, int order, Surface surface, double omega, int q,
-                             int points, double max_piece)
+                             int points, double max_piece, std::vector<double> extra_breakpoints)
     : geometry_(geometry),
       m_(order),
       points_(points),
@@ -86,6 +87,7 @@ MatchedSolver::MatchedSolver(const TowerGeometry& geometry, int order, Surface s
       r2_(geometry.r2()),
       ra_(0),
       max_piece_(max_piece),
+      extra_breaks_(std::move(extra_breakpoints)),
       // region I: full depth, normalised at r2 (R_j(r2) = 1)
       exterior_(order, surface, omega, geometry.model().environment.gravity, d_, q, r2_),
       // region II: the layer of depth h above the roof (only its vertical functions are used)
@@ -219,8 +221,14 @@ MatchedSolver::Result MatchedSolver::solve(const WallData& wall, int modes,
   std::sort(grade.begin(), grade.end());  // composite_gauss needs ascending breakpoints
   std::vector<double> tw_breaks = geometry_.breakpoints();
   tw_breaks.insert(tw_breaks.end(), grade.begin(), grade.end());
+  tw_breaks.insert(tw_breaks.end(), extra_breaks_.begin(), extra_breaks_.end());  // jumps of appended data
   std::sort(tw_breaks.begin(), tw_breaks.end());
-  const QuadratureRule cw = composite_gauss(0.0, l2_, geometry_.breakpoints(), points_, hmax);
+  std::vector<double> cw_breaks = geometry_.breakpoints();
+  if (!extra_breaks_.empty()) {
+    cw_breaks.insert(cw_breaks.end(), extra_breaks_.begin(), extra_breaks_.end());
+    std::sort(cw_breaks.begin(), cw_breaks.end());
+  }
+  const QuadratureRule cw = composite_gauss(0.0, l2_, cw_breaks, points_, hmax);
   const QuadratureRule itf = composite_gauss(l2_, d_, grade, points_, hmax);
   const QuadratureRule tw = composite_gauss(l2_, d_, tw_breaks, points_, hmax);
   double hface = hmax;

@@ -33,8 +33,9 @@ class MatchedSolver {
   /// True when the geometry has the shape above (otherwise the single-domain method applies).
   static bool applicable(const TowerGeometry& geometry);
   /// q: region-I evanescent terms (q + 1 functions); region II gets max(8, round((q + 1) h / d)).
+  /// `extra_breakpoints`: heights where appended wall data jump (ExtraFields.hpp), added to the wall rules.
   MatchedSolver(const TowerGeometry& geometry, int order, Surface surface, double omega, int q, int points,
-                double max_piece);
+                double max_piece, std::vector<double> extra_breakpoints = {});
   /// Fills out[i], i = 0..modes-1, with the wall data times stretch at height z (W_i(z) for the horizontal
   /// problem, -R_e'(z) for heave).
   using WallData = std::function<void(double z, double* out)>;
@@ -63,6 +64,7 @@ class MatchedSolver {
   int m_, points_;
   Surface surface_;
   double omega_, K_ = 0, d_, l2_, h_, r1_, r2_, ra_, max_piece_;
+  std::vector<double> extra_breaks_;
   FunctionSet exterior_, layer_;
   bool prop0_ = false;
   double nF0_ = 1, nG0_ = 1;

@@ -29,7 +29,7 @@ void z0_eval(double K, double d, double z, double& v, double& dv) {
 namespace trefftz {
 
 std::vector<Node> wetted_surface(const TowerGeometry& geometry, int points, double max_piece, double k_osc,
-                                 double K_surface) {
+                                 double K_surface, const ExtraFields* extra) {
   const Model& m = geometry.model();
   const double d = m.environment.sea_depth, l2 = m.tower.caisson_height;
   double hmax = max_piece;
@@ -42,6 +42,9 @@ std::vector<Node> wetted_surface(const TowerGeometry& geometry, int points, doub
     // Graded towards the free surface for Z_0 ~ e^{K (z - d)}.
     for (double s = 1.0 / K_surface; s < d; s *= 2.0) breaks.push_back(d - s);
   }
+  if (extra)  // the jumps of appended fields (a section height's T_V)
+    for (double z : extra->breakpoints)
+      if (z > 0.0 && z < d) breaks.push_back(z);
   std::sort(breaks.begin(), breaks.end());
   std::vector<Node> nodes;
   const QuadratureRule wall = composite_gauss(0.0, d, breaks, points, hmax);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/TowerGeometry.hpp"
+#include "hydro/ExtraFields.hpp"
 
 namespace monotower {
 
@@ -33,9 +34,10 @@ struct Node {
 /// Gauss nodes of Gamma; pieces split at the geometry breakpoints, at most max_piece long and at most
 /// points / (2 k_osc) (k_osc: the fastest rate of the evanescent Trefftz functions); with K_surface > 0 the
 /// wall is also graded towards z = d (breakpoints d - 2^m / K) for Z_0 = cosh(Kz)/cosh(Kd), and the face
-/// pieces are kept below points / (2 K) while Z_0(l2) is not negligible.
+/// pieces are kept below points / (2 K) while Z_0(l2) is not negligible. `extra` adds the breakpoints of
+/// appended fields (ExtraFields.hpp; nullptr: none, the nodes of the basis alone).
 std::vector<Node> wetted_surface(const TowerGeometry& geometry, int points, double max_piece, double k_osc,
-                                 double K_surface);
+                                 double K_surface, const ExtraFields* extra = nullptr);
 
 /// The exterior Trefftz functions of azimuthal order m (m = 1: the sin(theta) harmonic of (66);
 /// m = 0: the axisymmetric heave problem (35)), normalised by their value at r_ref (the paper's r3):

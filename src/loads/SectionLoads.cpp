@@ -9,6 +9,10 @@
 namespace monotower {
 namespace {
 using cd = std::complex<double>;
+
+// The structural and gravity loads on the part above z (section_load_above, without the dry check).
+SectionLoad structural_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
+                                  const Eigen::VectorXcd& b, double omega, double z, cd tip_force);
 }  // namespace
 
 BaseReaction base_reaction(const BeamBasis& basis, const SoilSprings& soil, const Eigen::Vector3d& dashpots,
@@ -39,7 +43,35 @@ SectionLoad section_load_above(const TowerGeometry& geometry, const BeamBasis& b
     throw InputError(m.source_file, "section height", std::to_string(z),
                      "equilibrium section loads need dry sections, " + std::to_string(dry) +
                          " <= z <= L = " + std::to_string(L) +
-                         " m (the hydrodynamic loads above a wet section are not built yet)");
+                         " m (wet sections need the hydrodynamic rows: wet_section_load_above)");
+  return structural_load_above(geometry, basis, b, omega, z, tip_force);
+}
+
+SectionLoad wet_section_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
+                                   const Eigen::VectorXcd& b, const Eigen::VectorXcd& beta, double omega,
+                                   double z, const WetSectionRows& rows, cd tip_force) {
+  const Model& m = geometry.model();
+  const double L = m.tower.length;
+  if (!(z >= 0.0 && z <= L))
+    throw InputError(m.source_file, "section height", std::to_string(z),
+                     "must lie on the tower, 0 <= z <= L = " + std::to_string(L) + " m");
+  SectionLoad out = structural_load_above(geometry, basis, b, omega, z, tip_force);
+  const double w2 = omega * omega;
+  // the rows of (58) for the test fields: excitation, added mass and radiation damping, sloshing
+  out.shear += w2 * (rows.shear_impedance * b).value() + rows.shear_excitation;
+  out.moment += w2 * (rows.moment_impedance * b).value() + rows.moment_excitation;
+  if (beta.size() > 0) {
+    out.shear += w2 * (rows.shear_coupling.cast<cd>() * beta).value();
+    out.moment += w2 * (rows.moment_coupling.cast<cd>() * beta).value();
+  }
+  return out;
+}
+
+namespace {
+SectionLoad structural_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
+                                  const Eigen::VectorXcd& b, double omega, double z, cd tip_force) {
+  const Model& m = geometry.model();
+  const double L = m.tower.length;
   const double w2 = omega * omega, g = m.environment.gravity;
   const double sign = m.physics.axial_sign == AxialSign::Paper ? 1.0 : -1.0;  // errata 1, as (56a)
   const auto& d = m.discretisation;
@@ -78,6 +110,7 @@ SectionLoad section_load_above(const TowerGeometry& geometry, const BeamBasis& b
   out.moment = w2 * inertia_m - gravity_m + tip_force * (L - z);
   return out;
 }
+}  // namespace
 
 cd bending_moment(const TowerGeometry& geometry, const BeamBasis& basis, const Eigen::VectorXcd& weights,
                   double z) {

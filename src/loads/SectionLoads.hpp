@@ -39,7 +39,8 @@ BaseReaction base_reaction(const BeamBasis& basis, const SoilSprings& soil, cons
 ///   V(z) = omega^2 M[T_V, w] + P,   M(z) = omega^2 M[T_M, w] - G[T_M, w] + P (L - z).
 /// At z = 0 on elastic soil T_V = xi_1 and T_M = L xi_2, so V(0), M(0) are the rows of the equations of
 /// motion and equal the soil reactions k2 W(0), k4 W'(0). Hydrodynamic loads above z are not included, so
-/// this throws InputError unless the sea surface and the contained liquid lie at or below z.
+/// this throws InputError unless the sea surface and the contained liquid lie at or below z (wet sections:
+/// wet_section_load_above).
 struct SectionLoad {
   std::complex<double> shear;   // N (N/m per unit wave amplitude)
   std::complex<double> moment;  // N m, about the section point (z, w(z))
@@ -47,6 +48,24 @@ struct SectionLoad {
 SectionLoad section_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
                                const Eigen::VectorXcd& weights, double omega, double z,
                                std::complex<double> tip_force = 0.0);
+
+/// The hydrodynamic rows of the test fields T_V, T_M of one section (hydro/SectionHydro.hpp): impedance
+/// rows (external A + (i/omega) B plus contained-liquid A_int) against the basis weights, the excitation
+/// X[T] and the sloshing coupling D[., T] against the sloshing amplitudes beta of (58).
+struct WetSectionRows {
+  Eigen::RowVectorXcd shear_impedance, moment_impedance;                 // Q: kg, kg m
+  std::complex<double> shear_excitation = 0.0, moment_excitation = 0.0;  // N/m, N m/m
+  Eigen::RowVectorXd shear_coupling, moment_coupling;                    // Q_s: kg/m, kg
+};
+/// At any section 0 <= z <= L: the dry loads of section_load_above plus the hydrodynamic loads on the part
+/// above z, written as the rows of (58) restricted to the test fields (the same signs as the equations of
+/// motion: K b = X + omega^2 M_B b + i omega B b + omega^2 D^T beta):
+///   V(z) = [dry] + omega^2 Z[T_V] b + omega^2 D[., T_V] . beta + X[T_V],   Z = A + (i/omega) B + A_int,
+///   M(z) likewise with T_M.
+SectionLoad wet_section_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
+                                   const Eigen::VectorXcd& weights, const Eigen::VectorXcd& sloshing,
+                                   double omega, double z, const WetSectionRows& rows,
+                                   std::complex<double> tip_force = 0.0);
 /// The lowest section for section_load_above: max(sea depth, inner liquid level) (0 on a dry tower).
 double lowest_dry_section(const TowerGeometry& geometry);
 

@@ -10,6 +10,7 @@
 #include "hydro/ExternalTrefftz.hpp"
 #include "hydro/HeaveRadiation.hpp"
 #include "hydro/HydroFactory.hpp"
+#include "hydro/SectionHydro.hpp"
 #include "hydro/TrefftzExcitation.hpp"
 #include "loads/SectionLoads.hpp"
 #include "structure/FoundationImpedance.hpp"
@@ -82,6 +83,19 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   const cd nan(std::nan(""), std::nan(""));
   out.section_shear = Eigen::MatrixXcd::Constant(N, static_cast<int>(options.heights.size()), nan);
   out.section_moment = out.section_shear;
+  // Wet heights (water or contained liquid above): the hydrodynamic rows of their test fields, solved per
+  // frequency beside the basis (hydro/SectionHydro.hpp); wet_index[h] is the height's row there.
+  std::vector<double> wet;
+  std::vector<int> wet_index(options.heights.size(), -1);
+  for (std::size_t h = 0; h < options.heights.size(); ++h)
+    if (options.heights[h] < out.lowest_dry_section) {
+      wet_index[h] = static_cast<int>(wet.size());
+      wet.push_back(options.heights[h]);
+    }
+  std::unique_ptr<SectionHydro> section_hydro;
+  if (!wet.empty())
+    section_hydro = std::make_unique<SectionHydro>(an.geometry(), basis, TrefftzOptions::from_model(model),
+                                                   sl, in.level, wet);
   for (Eigen::VectorXcd* v :
        {&out.tip, &out.tip_acceleration, &out.wall_elevation, &out.heave, &out.base_shear,
         &out.overturning_moment, &out.base_shear_equilibrium, &out.overturning_moment_equilibrium})
@@ -113,14 +127,28 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
     out.sloshing.row(k) = beta.transpose();
     out.tip(k) = tipr.cast<cd>().dot(b);
     out.tip_acceleration(k) = -w2 * out.tip(k);
+    const SectionHydroRows wet_rows = section_hydro ? section_hydro->rows(w) : SectionHydroRows{};
     for (std::size_t h = 0; h < options.heights.size(); ++h) {
-      out.bending_moment(k, static_cast<int>(h)) =
-          bending_moment(an.geometry(), basis, b, options.heights[h]);
-      if (options.heights[h] >= out.lowest_dry_section) {
-        const SectionLoad sl = section_load_above(an.geometry(), basis, b, w, options.heights[h]);
-        out.section_shear(k, static_cast<int>(h)) = sl.shear;
-        out.section_moment(k, static_cast<int>(h)) = sl.moment;
+      const double z = options.heights[h];
+      out.bending_moment(k, static_cast<int>(h)) = bending_moment(an.geometry(), basis, b, z);
+      SectionLoad load;
+      if (wet_index[h] < 0) {
+        load = section_load_above(an.geometry(), basis, b, w, z);
+      } else {
+        const int i = wet_index[h];
+        WetSectionRows rows;
+        rows.shear_impedance =
+            wet_rows.shear_impedance.row(i) + section_hydro->shear_internal().row(i).cast<cd>();
+        rows.moment_impedance =
+            wet_rows.moment_impedance.row(i) + section_hydro->moment_internal().row(i).cast<cd>();
+        rows.shear_excitation = wet_rows.shear_excitation(i);
+        rows.moment_excitation = wet_rows.moment_excitation(i);
+        rows.shear_coupling = section_hydro->shear_coupling().row(i);
+        rows.moment_coupling = section_hydro->moment_coupling().row(i);
+        load = wet_section_load_above(an.geometry(), basis, b, beta, w, z, rows);
       }
+      out.section_shear(k, static_cast<int>(h)) = load.shear;
+      out.section_moment(k, static_cast<int>(h)) = load.moment;
     }
     out.wall_elevation(k) = kappa.cast<cd>().dot(beta);  // f_k(r0) = 1 (SloshingModes.hpp)
 

@@ -38,8 +38,9 @@ struct FrequencyResponse {
   /// and sloshing, radiation damping, gravity through the P-Delta terms of M_A): rows xi_1 = 1, xi_2 = z/L.
   Eigen::VectorXcd base_shear_equilibrium, overturning_moment_equilibrium;
   Eigen::MatrixXcd bending_moment;  // count x heights, E I W''(z), N m/m (SectionLoads.hpp)
-  /// count x heights, by equilibrium of the part above z (SectionLoads.hpp, section_load_above): N/m and
-  /// N m/m at dry heights z >= lowest_dry_section; NaN at wet heights (not built yet).
+  /// count x heights, by equilibrium of the part above z (SectionLoads.hpp): N/m and N m/m; at wet heights
+  /// z < lowest_dry_section with the hydrodynamic rows of the section's test fields (hydro/SectionHydro.hpp,
+  /// one extra radiation solve per frequency when wet heights are asked).
   Eigen::MatrixXcd section_shear, section_moment;
   double lowest_dry_section = 0;  // m
   bool base_loads = false;        // false on rigid soil (no xi_1, xi_2 rows; no soil reactions)

@@ -1,0 +1,145 @@
+// Section loads at wet heights (issue 11 item 2): the hydrodynamic rows of the section test fields
+// T_V = H(zeta - z), T_M = (zeta - z) H(zeta - z) (hydro/SectionHydro) and the equilibrium of the part above z
+// (loads/SectionLoads, wet_section_load_above), checked against
+//  - the soil reactions at z = 0 on wet, elastic-soil Draugen and the monopile (global equilibrium: there
+//    T_V = xi_1 and T_M = L xi_2 exactly);
+//  - MacCamy-Fuchs on a bottom-mounted uniform cylinder: the wave-exciting shear and moment above z are the
+//    integrals of the force per height over zeta > z (closed forms);
+//  - an independent eigenfunction expansion (tests/reference/UniformCylinder) for the radiation part of a
+//    rigid surge motion;
+//  - continuity: the wet formula joins the dry one at the sea surface and itself at an inner liquid level.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <memory>
+
+#include "eigen/EigenAnalysis.hpp"
+#include "hydro/SectionHydro.hpp"
+#include "loads/SectionLoads.hpp"
+#include "model/ModelFile.hpp"
+#include "reference/UniformCylinder.hpp"
+#include "response/FrequencyResponse.hpp"
+#include "support/CylinderModel.hpp"
+
+using namespace monotower;
+using cd = std::complex<double>;
+
+namespace {
+std::unique_ptr<EigenAnalysis> analysis(const std::string& file, const std::vector<Override>& set = {}) {
+  const Model model = load_model(MONOTOWER_SOURCE_DIR "/models/" + file, set);
+  AnalysisOptions ao;
+  ao.external = HydroLevel::Trefftz;
+  ao.internal = HydroLevel::Trefftz;
+  return std::make_unique<EigenAnalysis>(model, ao);
+}
+constexpr double kPi = 3.14159265358979323846;
+double rel(cd a, cd b) { return std::abs(a - b) / std::abs(b); }
+}  // namespace
+
+TEST_CASE("Wet section loads: at the base they equal the soil reactions", "[loads][waves]") {
+  // Global equilibrium (the issue's 1e-6): V(0), M(0) by equilibrium of the whole tower, hydrodynamic rows
+  // included, against k2 W(0), k4 W'(0). With z = 0 the only height, the test fields are xi_1 and L xi_2 on
+  // the very quadrature of the basis solve: measured <= 2.4e-12 (Draugen, the moment; 7.5e-14 the shear),
+  // 2e-15 (monopile), the rounding of the complex LU solve. With further wet heights in the same solve
+  // (breakpoints at 38.01 and 40 m inside the wetted surface) the base rows come from a slightly different
+  // quadrature: measured the same.
+  for (const char* file : {"draugen.toml", "monopile.toml"}) {
+    const auto an = analysis(std::string(file));
+    Eigen::VectorXd omega(3);
+    omega << 0.4, 1.05, 2.2;
+    for (const std::vector<double>& heights :
+         {std::vector<double>{0.0}, std::vector<double>{0.0, 38.01, 40.0}}) {
+      ResponseOptions ro;
+      ro.heights = heights;
+      const FrequencyResponse r = frequency_response(*an, omega, ro);
+      REQUIRE(r.base_loads);
+      for (int k = 0; k < omega.size(); ++k) {
+        INFO(file << ", omega = " << omega(k) << ", heights " << heights.size() << ": V "
+                  << r.section_shear(k, 0) << " soil " << r.base_shear(k) << ", M " << r.section_moment(k, 0)
+                  << " soil " << r.overturning_moment(k));
+        CHECK(rel(r.section_shear(k, 0), r.base_shear(k)) < 1e-6);
+        CHECK(rel(r.section_moment(k, 0), r.overturning_moment(k)) < 1e-6);
+        if (heights.size() == 1) {  // the very rows of the equations of motion
+          CHECK(rel(r.section_shear(k, 0), r.base_shear(k)) < 1e-11);
+          CHECK(rel(r.section_moment(k, 0), r.overturning_moment(k)) < 1e-11);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("Wet section loads: uniform cylinder against MacCamy-Fuchs and the eigenfunction reference",
+          "[loads][waves]") {
+  // Bottom-mounted uniform cylinder (single-domain Trefftz solver, whose functions are the exact
+  // eigenfunctions on a uniform wall). Excitation: f(z) = 4 rho g cosh(kz) / (k cosh(kd) H_1'(ka))
+  // (MacCamy-Fuchs) integrated over zeta > z in closed form,
+  //   X[T_V] = 4 rho g (tanh kd - sinh kz / cosh kd) / (k^2 H_1'(ka)),
+  //   X[T_M] = 4 rho g ((d - z) tanh kd / k - (1 - cosh kz / cosh kd) / k^2) / (k H_1'(ka));
+  // tolerance 1e-6 (the issue's), measured <= 4e-13. Radiation of a rigid surge (xi_1 = 1):
+  //   A[T, xi_1] + (i/omega) B[T, xi_1] = -rho pi a \int_z^d T phi_surge(a, zeta) d zeta
+  // with phi_surge from tests/reference/UniformCylinder's 400-term series. The Trefftz sum has q2 + 1 = 121
+  // terms here; the worst case is the section 5 m below the surface at omega = 1.5 (k d = 57), where the
+  // rows converge with q2 like 7.9e-3 (q2 = 40), 3.9e-5 (120), 1.4e-5 (240, near the reference's own
+  // truncation); elsewhere measured <= 2.6e-6 at q2 = 120. Tolerance 1e-4.
+  const double a = 8.2, d = 250.0, L = 300.0, rho = 1025.0, g = 9.81;
+  const Model model = load_model_text(test_models::cylinder_toml(a, a, 0.4 * d, d, L), "cylinder");
+  Model m = model;
+  m.discretisation.external_trefftz = 120;
+  const TowerGeometry geometry(m);
+  const BeamBasis basis(m);
+  const SloshingModes modes(geometry, 0);
+  const std::vector<double> heights{0.0, 60.0, 180.0, 245.0};
+  const SectionHydro sh(geometry, basis, TrefftzOptions::from_model(m), modes, HydroLevel::Trefftz, heights);
+  const reference::UniformCylinder ref(a, d, rho, g);
+  REQUIRE(basis.function(0).kind == BeamBasis::Kind::Constant);
+  for (double w : {0.3, 0.8, 1.5}) {
+    const SectionHydroRows rows = sh.rows(w);
+    const double k = reference::detail::propagating_root(w * w / g, d);
+    const cd c = 4.0 * rho * g / (k * reference::detail::hankel1_derivative(1.0, k * a));
+    for (std::size_t h = 0; h < heights.size(); ++h) {
+      const double z = heights[h], ch = std::cosh(k * z) / std::cosh(k * d);
+      const cd XV = c * (std::tanh(k * d) - std::sinh(k * z) / std::cosh(k * d)) / k;
+      const cd XM = c * ((d - z) * std::tanh(k * d) / k - (1.0 - ch) / (k * k));
+      const auto q = reference::detail::composite_gauss(z, d, 5.0, k);
+      const auto phi = ref.wall_potential(w, reference::ModeShape::surge(), q.z);
+      cd ZV = 0.0, ZM = 0.0;
+      for (std::size_t i = 0; i < q.z.size(); ++i) {
+        ZV += -rho * kPi * a * q.w[i] * phi[i];
+        ZM += -rho * kPi * a * q.w[i] * (q.z[i] - z) * phi[i];
+      }
+      const int hi = static_cast<int>(h);
+      INFO("omega " << w << ", z " << z << ": X_V " << rows.shear_excitation(hi) << " vs " << XV << ", X_M "
+                    << rows.moment_excitation(hi) << " vs " << XM << ", Z_V " << rows.shear_impedance(hi, 0)
+                    << " vs " << ZV << ", Z_M " << rows.moment_impedance(hi, 0) << " vs " << ZM);
+      CHECK(rel(rows.shear_excitation(hi), XV) < 1e-6);
+      CHECK(rel(rows.moment_excitation(hi), XM) < 1e-6);
+      CHECK(rel(rows.shear_impedance(hi, 0), ZV) < 1e-4);
+      CHECK(rel(rows.moment_impedance(hi, 0), ZM) < 1e-4);
+    }
+  }
+}
+
+TEST_CASE("Wet section loads: the wet formula joins the dry one at the surface and at the liquid level",
+          "[loads][waves]") {
+  // Continuity of the equilibrium loads in z: every hydrodynamic row is an integral over zeta > z of a
+  // bounded pressure, so V(z - delta) - V(z) = O(delta) across the sea surface (wet -> dry, Draugen d = 250 m)
+  // and across an inner liquid level set to 200 m (wet on both sides). Checked: the gap at delta = 1e-3 m
+  // is below 1e-3 of |V| and halves with delta (ratio 0.5 within 0.1), likewise for M.
+  const auto an = analysis("draugen.toml", {{"tower.inner_liquid_level", "200.0"}});
+  Eigen::VectorXd omega(1);
+  omega << 1.05;
+  for (double z0 : {250.0, 200.0}) {
+    ResponseOptions ro;
+    ro.heights = {z0, z0 - 1e-3, z0 - 0.5e-3};
+    const FrequencyResponse r = frequency_response(*an, omega, ro);
+    const cd V = r.section_shear(0, 0), M = r.section_moment(0, 0);
+    const double gv1 = std::abs(r.section_shear(0, 1) - V), gv2 = std::abs(r.section_shear(0, 2) - V);
+    const double gm1 = std::abs(r.section_moment(0, 1) - M), gm2 = std::abs(r.section_moment(0, 2) - M);
+    INFO("z0 " << z0 << ": V " << V << " gaps " << gv1 << " " << gv2 << "; M " << M << " gaps " << gm1 << " "
+               << gm2);
+    CHECK(gv1 < 1e-3 * std::abs(V));
+    CHECK(gm1 < 1e-3 * std::abs(M));
+    CHECK(gv2 / gv1 == Approx(0.5).margin(0.1));
+    CHECK(gm2 / gm1 == Approx(0.5).margin(0.1));
+  }
+}
