@@ -17,8 +17,11 @@
 #include "hydro/SectionHydro.hpp"
 #include "loads/SectionLoads.hpp"
 #include "model/ModelFile.hpp"
+#include "output/Hdf5File.hpp"
 #include "reference/UniformCylinder.hpp"
 #include "response/FrequencyResponse.hpp"
+#include "response/ModeLoads.hpp"
+#include "support/CliRun.hpp"
 #include "support/CylinderModel.hpp"
 
 using namespace monotower;
@@ -142,4 +145,45 @@ TEST_CASE("Wet section loads: the wet formula joins the dry one at the surface a
     CHECK(gv2 / gv1 == Approx(0.5).margin(0.1));
     CHECK(gm2 / gm1 == Approx(0.5).margin(0.1));
   }
+}
+
+TEST_CASE("Per-mode loads (eigen --height): equilibrium at the base equals the soil reactions",
+          "[loads][eigen]") {
+  // A structural mode of (57) satisfies (K - sigma^2 M_B(sigma)) b = 0, so its inertia loads by equilibrium
+  // of the whole tower (A(sigma), A_int of the test fields; no B, no sloshing, as (57)) equal the soil
+  // reactions k2 W(0), k4 W'(0) at z = 0 up to the convergence of the sigma iteration (and the database's
+  // A(sigma) the iteration read). Tolerance 1e-6 (the issue's); measured <= 1e-9 (Draugen, 4 modes).
+  const auto an = analysis("draugen.toml");
+  const std::vector<Mode> modes = an->structural_modes(4);
+  const ModeLoads m = mode_loads(*an, modes, {0.0, 100.0, 260.0});
+  REQUIRE(m.base_loads);
+  for (int k = 0; k < 4; ++k) {
+    INFO("mode " << k + 1 << ": V(0) " << m.section_shear(k, 0) << " soil " << m.base_shear(k) << ", M(0) "
+                 << m.section_moment(k, 0) << " soil " << m.overturning_moment(k));
+    CHECK(std::abs(m.section_shear(k, 0) - m.base_shear(k)) < 1e-6 * std::abs(m.base_shear(k)));
+    CHECK(std::abs(m.section_moment(k, 0) - m.overturning_moment(k)) <
+          1e-6 * std::abs(m.overturning_moment(k)));
+  }
+  // the eigen command writes them with units; bad heights are refused before any work (exit 2, one line)
+  const auto dir = cli_run::work_dir("eigen_mode_loads");
+  const auto model = dir / "draugen.toml";
+  cli_run::fs::copy_file(cli_run::fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml", model,
+                         cli_run::fs::copy_options::overwrite_existing);
+  const auto out = dir / "e.h5";
+  const cli_run::Run r =
+      cli_run::run("eigen", model, {"--modes", "2", "--height", "100", "-o", out.string()});
+  REQUIRE(r.code == 0);
+  {
+    // the file's loads are mode_loads' numbers (the first two modes, z = 100 m), with units
+    const Hdf5Reader f(out.string());
+    CHECK(f.units("/loads/modes/base_shear") == "N/m");
+    CHECK(f.units("/loads/modes/section_moment") == "N m/m");
+    const Eigen::MatrixXd sm = f.read_matrix("/loads/modes/section_moment");
+    REQUIRE(sm.rows() == 2);
+    REQUIRE(sm.cols() == 1);
+    for (int k = 0; k < 2; ++k) CHECK(sm(k, 0) == Approx(m.section_moment(k, 1)).epsilon(1e-9));
+  }
+  cli_run::check_bad_input("eigen", model, {"--height", "400", "0 <= z <= L"},
+                           {"--height", "400", "-o", out.string()});
+  cli_run::check_bad_input("eigen", model, {"--height", "give -o"}, {"--height", "100"});
 }

@@ -7,25 +7,58 @@
 
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
+#include "core/Errors.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
 #include "output/EigenOutput.hpp"
 #include "output/Json.hpp"
+#include "response/ModeLoads.hpp"
 
 namespace monotower {
 namespace {
+
+// /loads/modes: the loads of each structural mode (rows) as response/ModeLoads computed them.
+void write_mode_loads(Hdf5File& f, const ModeLoads& m) {
+  const std::string per = " per metre of max |W| of the structural mode (rows; the eigen table's scaling)";
+  if (m.base_loads) {
+    f.write("/loads/modes/base_shear",
+            std::vector<double>(m.base_shear.data(), m.base_shear.data() + m.base_shear.size()), "N/m",
+            "soil reaction k2 W(0)" + per);
+    f.write("/loads/modes/overturning_moment",
+            std::vector<double>(m.overturning_moment.data(),
+                                m.overturning_moment.data() + m.overturning_moment.size()),
+            "N m/m", "soil reaction k4 W'(0), about the seabed point O," + per);
+  }
+  if (m.heights.empty()) return;
+  f.write("/loads/modes/heights", m.heights, "m", "section heights z of the columns");
+  f.write("/loads/modes/section_shear", m.section_shear, "N/m",
+          "shear by equilibrium of the part above z at omega = sigma (A(sigma), A_int; no B, no sloshing, "
+          "as (57))," +
+              per);
+  f.write("/loads/modes/section_moment", m.section_moment, "N m/m",
+          "bending moment by equilibrium of the part above z, about the section point," + per);
+  f.write("/loads/modes/bending_moment", m.bending_moment, "N m/m", "structural E I W''(z)," + per);
+}
 
 struct EigenArgs {
   ModelOptions model;
   bool json = false;
   std::string output;
   int modes = 8;
+  std::vector<double> heights;  // --height: per-mode section loads in -o
 };
 
 int run_eigen(const EigenArgs& a) {
   std::vector<std::string> warnings;
   Model model = load_model(a.model.path, a.model.overrides(), &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  for (double z : a.heights)  // before any heavy work
+    if (!(z >= 0.0 && z <= model.tower.length))
+      throw InputError(model.source_file, "--height", fmt::format("{}", z),
+                       fmt::format("must lie on the tower, 0 <= z <= L = {} m", model.tower.length));
+  if (!a.heights.empty() && a.output.empty())
+    throw InputError(model.source_file, "--height", fmt::format("{}", a.heights.front()),
+                     "the per-mode section loads are written to -o FILE.h5: give -o");
   AnalysisOptions opt = a.model.analysis();
   opt.modes = a.modes;
   const OpenedHydro hydro = a.model.open_hydro_for(model);
@@ -37,7 +70,10 @@ int run_eigen(const EigenArgs& a) {
   } else {
     print_eigen_table(std::cout, report);
   }
-  if (!a.output.empty()) write_eigen_hdf5(a.output, an, report);
+  if (!a.output.empty()) {
+    const ModeLoads loads = mode_loads(an, report.structural, a.heights);
+    write_eigen_hdf5(a.output, an, report, [&](Hdf5File& f) { write_mode_loads(f, loads); });
+  }
   return 0;
 }
 
@@ -49,6 +85,8 @@ void register_eigen(CLI::App& app, std::vector<CommandRunner>& runners) {
   args->model.add_to(cmd);
   cmd->add_flag("--json", args->json, "print one JSON object instead of the table");
   cmd->add_option("-o,--output", args->output, "write mode shapes W(z) to this HDF5 file");
+  cmd->add_option("--height", args->heights,
+                  "section height z (m) for the per-mode shear and bending moment in -o (repeatable)");
   cmd->add_option("--modes", args->modes, "number of structural modes reported (default 8)")
       ->check(CLI::Range(1, 100));
   runners.push_back({cmd, [args] { return run_eigen(*args); }});

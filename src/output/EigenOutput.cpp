@@ -145,7 +145,8 @@ void write_coupled_modes(Hdf5File& f, const EigenAnalysis& an, const std::vector
 
 }  // namespace
 
-void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const EigenReport& r) {
+void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const EigenReport& r,
+                      const std::function<void(Hdf5File&)>& more) {
   const double L = an.model().tower.length;
   std::vector<double> z;
   for (double s = 0; s < L; s += 1.0) z.push_back(s);
@@ -194,6 +195,7 @@ void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const Ei
   f.write("/eigen/heave_added_mass_ratio", std::vector<double>{r.heave_added_mass_ratio}, "1",
           "A33 / (M_p + M_b + M_l) at T_c0");
   f.write("/basis/size", std::vector<double>{double(r.basis_size)}, "1", an.basis().description());
+  if (more) more(f);
   f.commit();
 }
 

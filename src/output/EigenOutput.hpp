@@ -1,18 +1,22 @@
 #pragma once
 // Output stage for the eigen-analysis: the report (eigen/EigenReport) as a table and JSON, and the HDF5
 // mode shapes; it writes what the eigen stage computed.
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/EigenReport.hpp"
+#include "output/Hdf5File.hpp"
 
 namespace monotower {
 
 void print_eigen_table(std::ostream& os, const EigenReport& r);
 std::string eigen_report_json(const EigenReport& r);
 /// Mode shapes W(z) on a 1-m grid, normalised to int W^2 dz = 1 (figure 6), written atomically.
-void write_eigen_hdf5(const std::string& path, const EigenAnalysis& analysis, const EigenReport& r);
+/// `more`, when given, writes further datasets (the per-mode loads of `eigen --height`) before the commit.
+void write_eigen_hdf5(const std::string& path, const EigenAnalysis& analysis, const EigenReport& r,
+                      const std::function<void(Hdf5File&)>& more = {});
 
 }  // namespace monotower
