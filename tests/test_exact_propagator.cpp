@@ -108,6 +108,52 @@ TEST_CASE("exact propagator: rectangular pulse between samples and a ramp, Duham
   CHECK(err < 1e-12);
 }
 
+TEST_CASE("exact propagator: a ramp held as uniform samples, grid finer and coarser than the steps",
+          "[exact]") {
+  // Undamped m x'' + k x = c t from rest: x = c/k (t - sin(w t)/w) (Duhamel); the linear interpolation of a
+  // linear function is the function, so uniform samples carry the ramp exactly.
+  const double m = 2.0, k = 50.0, w = std::sqrt(k / m), c = 0.7;
+  LinearSystem sys;
+  sys.M = MatrixXd::Constant(1, 1, m);
+  sys.K = MatrixXd::Constant(1, 1, k);
+  sys.F = MatrixXd::Ones(1, 1);
+  const VectorXd zero = VectorXd::Zero(1);
+  auto ramp = [&](double t) { return VectorXd::Constant(1, c / k * (t - std::sin(w * t) / w)); };
+  for (const double dt : {0.05, 0.013, 0.33}) {  // = the output interval, finer, coarser (not aligned)
+    const std::size_t n = static_cast<std::size_t>(std::ceil(12.0 / dt)) + 1;
+    std::vector<double> u(n);
+    for (std::size_t i = 0; i < n; ++i) u[i] = c * dt * static_cast<double>(i);
+    sys.u = {LoadSignal::uniform_samples(0.0, dt, u)};
+    const IntegrationResult r = integrate(sys, zero, zero, exact_settings(10.0, 0.05));
+    REQUIRE(r.ok);
+    const double err = history_error(r.samples, ramp);
+    INFO("dt " << dt << ": relative error " << err << ", exponentials " << r.stats.matrix_exponentials);
+    CHECK(err < 1e-12);
+    if (dt == 0.05) CHECK(r.stats.steps == 200);  // aligned grid: no sub-steps
+    if (dt != 0.05) CHECK(r.stats.steps > 200);   // grid points inside steps: broken there
+  }
+}
+
+TEST_CASE("load signals: uniform samples, their pieces, peak and bad samples refused", "[exact]") {
+  const LoadSignal s = LoadSignal::uniform_samples(1.0, 0.5, {0.0, 2.0, -1.0});
+  CHECK(s(0.999) == 0.0);
+  CHECK(s(1.25) == Approx(1.0));
+  CHECK(s(1.75) == Approx(0.5));
+  CHECK(s(2.0) == 0.0);  // [t0, t0 + (n - 1) dt): zero from the end on
+  CHECK(s.peak() == 2.0);
+  REQUIRE(s.grid());
+  CHECK(s.grid()->count == 3);
+  LoadPiece p;
+  REQUIRE(s.piece_at(1.5, p));  // a grid point starts the next piece
+  CHECK(p.t0 == 1.5);
+  CHECK(p.a == 2.0);
+  CHECK(p.b == Approx(-6.0));
+  CHECK_THROWS_AS(LoadSignal::uniform_samples(0.0, 0.0, {1.0, 2.0}), InputError);
+  CHECK_THROWS_AS(LoadSignal::uniform_samples(0.0, 0.1, {1.0}), InputError);
+  CHECK_THROWS_AS(LoadSignal::uniform_samples(0.0, 0.1, {1.0, std::numeric_limits<double>::infinity()}),
+                  InputError);
+}
+
 TEST_CASE("exact propagator: a half-sine pulse agrees with CVODE Adams at rtol 1e-12 to 1e-9", "[exact]") {
   const ModalSystem s = make_system({4.0, 1.7, 0.6, 0.25}, 5u);
   LinearSystem sys;

@@ -30,11 +30,7 @@ Eigen::VectorXd coordinate_scale(const TimeDomainModel& td) {
     const Eigen::MatrixXd stat = sys.K.ldlt().solve(sys.F);
     for (Eigen::Index k = 0; k < sys.F.cols(); ++k) {
       const LoadSignal& u = sys.u[static_cast<std::size_t>(k)];
-      double peak = 0;
-      for (const LoadPiece& p : u.piece_list())
-        peak = std::max(peak, std::abs(p.a) + std::abs(p.b) * (p.t1 - p.t0) + std::abs(p.c) + std::abs(p.d));
-      if (!u.exact()) peak = std::abs(u(0.0));  // a general load: its initial value is all we know
-      s = s.cwiseMax(stat.col(k).cwiseAbs() * peak);
+      s = s.cwiseMax(stat.col(k).cwiseAbs() * u.peak());  // a general load: |u(0)| is all we know
     }
   }
   const double smax = s.size() ? s.maxCoeff() : 0.0;

@@ -20,24 +20,28 @@ Eigen::MatrixXd wave_input_matrix(const TimeDomainModel& td) {
 
 void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
                     bool piecewise_linear) {
+  // The modal forces g(t) = F_w u_w(t), one per DOF, instead of the Q + 1 generalised forces: the same
+  // load (interpolation between the samples is linear in the samples, so it commutes with F_w), half the
+  // channels on Draugen (12 against 24), and their histories projected once by one matrix product.
   const Eigen::MatrixXd fw = wave_input_matrix(td);
+  auto modal = std::make_shared<waves::WaveHistory>();
+  modal->dt = history->dt;
+  modal->elevation = history->elevation;
+  modal->force = fw * history->force;
   const Eigen::Index n = fw.rows(), p = td.system.F.cols();
-  Eigen::MatrixXd f(n, p + fw.cols());
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n, p + n);
   if (p > 0) f.leftCols(p) = td.system.F;
-  f.rightCols(fw.cols()) = fw;
+  f.rightCols(n).setIdentity();
   td.system.F = f;
-  if (piecewise_linear) {
-    std::vector<double> t(static_cast<std::size_t>(history->samples()));
-    for (Eigen::Index n = 0; n < history->samples(); ++n) t[static_cast<std::size_t>(n)] = history->time(n);
-    for (Eigen::Index k = 0; k < fw.cols(); ++k) {
-      const Eigen::VectorXd row = history->force.row(k).transpose();
-      td.system.u.push_back(
-          LoadSignal::piecewise_linear(t, std::vector<double>(row.data(), row.data() + row.size())));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (piecewise_linear) {
+      const Eigen::VectorXd row = modal->force.row(k).transpose();
+      td.system.u.push_back(LoadSignal::uniform_samples(
+          0.0, modal->dt, std::vector<double>(row.data(), row.data() + row.size())));
+    } else {
+      td.system.u.push_back([modal, k](double t) { return modal->at(k, t); });
     }
-    return;
   }
-  for (Eigen::Index k = 0; k < fw.cols(); ++k)
-    td.system.u.push_back([history, k](double t) { return history->at(k, t); });
 }
 
 Eigen::MatrixXcd wave_transfer(const TimeDomainModel& td, const Eigen::VectorXd& omega,

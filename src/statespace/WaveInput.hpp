@@ -1,9 +1,9 @@
 #pragma once
 // State-space stage, wave input (issue 11): the synthesised wave force (waves/WaveHistory) enters the
-// integrated system M q'' + C q' + K q + f_rad = F_w u_w(t) as Q + 1 load columns
+// integrated system M q'' + C q' + K q + f_rad = F_w u_w(t),
 //   F_w = [S^T, e_heave]  (n x (Q + 1)),  S = td.structural_block (b = S q),
-// with u_w(t) the generalised forces on the basis functions and heave, linear between the samples of the
-// fine grid (the form an exact propagator takes: a time grid and the Q + 1 samples). The transfer
+// with u_w(t) the generalised forces on the basis functions and heave on the fine grid, entered as the n
+// modal forces F_w u_w(t) sampled on that grid (the form an exact propagator takes). The transfer
 // function of the same integrated system, per unit wave amplitude (time factor e^{-i omega t}):
 //   q(omega) = D(omega)^{-1} F_w X(omega),  D = K - omega^2 M - i omega (C + P^T R(omega) P),
 // R(omega) = int_0^inf K_r(t) e^{i omega t} dt of the radiation model actually integrated: the kernel's
@@ -24,9 +24,9 @@ namespace monotower {
 /// F_w, n x (Q + 1) (zero heave column when the run has no heave DOF).
 Eigen::MatrixXd wave_input_matrix(const TimeDomainModel& td);
 
-/// Appends F_w and the Q + 1 force histories to td.system: the C1 Catmull-Rom cubic through the grid
-/// samples for CVODE/IDA (a general callable), or, with `piecewise_linear` (the exact propagator), exact
-/// LoadSignal pieces linear between the same samples.
+/// Appends the modal wave forces F_w u_w(t) to td.system, one load column (a unit vector) per DOF: the C1
+/// Catmull-Rom cubic through the grid samples for CVODE/IDA (a general callable), or, with
+/// `piecewise_linear` (the exact propagator), LoadSignal::uniform_samples linear between the same samples.
 void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
                     bool piecewise_linear = false);
 

@@ -8,7 +8,8 @@
 // exp([[A, B E], [0, S]] h): the augmented-matrix method (Van Loan 1978, "Computing integrals involving
 // the matrix exponential", IEEE TAC 23(3); toolchain.md), with Eigen's scaling-and-squaring Pade exp()
 // (unsupported/Eigen/MatrixFunctions). Steps are broken at every piece boundary, so a jump in the load
-// costs nothing in accuracy. The pair (e^{A h}, Gamma(h)) is computed once per distinct h and reused.
+// costs nothing in accuracy. The pair (e^{A h}, Gamma(h)) is computed once per distinct h (lengths equal
+// to 1e-12 of the time are one) and reused.
 #include <Eigen/Core>
 #include <map>
 #include <vector>
@@ -33,11 +34,16 @@ class ExactPropagator {
   struct StepMatrices {
     Eigen::MatrixXd Phi, Gamma;
   };
-  const StepMatrices& matrices(double h);
-  void step(Eigen::VectorXd& x, double t, double h);
+  const StepMatrices& matrices(double h, double tol);
+  void step(Eigen::VectorXd& x, double t, double h, double tol);
+  /// The first boundary t0 + i dt > t of a grid (i < count), else infinity.
+  static double next_grid_point(const LoadSignal::Grid& g, double t);
   Eigen::MatrixXd A_, B_;
   std::vector<LoadSignal> loads_;
-  std::vector<double> breaks_;  // sorted piece boundaries of all loads
+  std::vector<double> breaks_;           // sorted piece boundaries of the piecewise loads
+  std::vector<LoadSignal::Grid> grids_;  // the distinct grids of the uniform_samples loads
+  std::vector<Eigen::Index> offset_;     // load k's generator states start at offset_[k] of z
+  Eigen::Index width_ = 0;               // generator states: 2 per load, 4 with a sine/cosine part
   std::map<double, StepMatrices> cache_;
   Eigen::VectorXd z_, tmp_;
   long steps_ = 0;

@@ -59,6 +59,12 @@ struct FftwFree {
   void operator()(void* q) const { fftw_free(q); }
 };
 
+/// The force grid: the largest dt_out / m (m = 1, 2, ...) not above dt_max, so that every output time is a
+/// grid point (the exact propagator then steps from grid point to grid point with one or a few lengths).
+double output_divisor(double dt_out, double dt_max) {
+  return dt_out / std::ceil(dt_out / dt_max * (1 - 1e-12));
+}
+
 void plan_regular(WavePlan& p, double g, double d, double duration, double dt_out, double lo, double hi) {
   const WaveSettings& s = p.settings;
   const double w = 2 * kPi / s.period;
@@ -71,7 +77,7 @@ void plan_regular(WavePlan& p, double g, double d, double duration, double dt_ou
   // eta = Re{a e^{-i w t}} = H/2 cos(w t - phase).
   p.amplitude = Eigen::VectorXcd::Constant(1, std::polar(0.5 * s.height, s.phase * kPi / 180));
   // Linear interpolation of a sinusoid sampled at w dt = 2 pi / 100 keeps (w dt)^2 / 12 = 3e-4 of it.
-  p.dt = std::min(dt_out, s.period / 100);
+  p.dt = output_divisor(dt_out, s.period / 100);
   p.samples = static_cast<Eigen::Index>(std::ceil(duration / p.dt)) + 2;
   p.variance = 0.125 * s.height * s.height;
 }
@@ -96,7 +102,7 @@ void plan_irregular(WavePlan& p, double g, double d, double duration, double dt_
                 s.spectrum == WaveSpectrumKind::Table ? "waves.spectrum_omega" : "waves.tp",
                 s.spectrum == WaveSpectrumKind::Table ? "(table)" : number_text(s.tp, 6), lo, hi);
   // Nyquist pi / dt = pi w_cut; at the peak (w_p ~ w_cut / 10) linear interpolation keeps (w dt)^2/12 < 1e-3.
-  p.dt = std::min(dt_out, 1.0 / w_cut);
+  p.dt = output_divisor(dt_out, 1.0 / w_cut);
   p.samples = static_cast<Eigen::Index>(std::ceil(duration / p.dt)) + 2;
   std::mt19937_64 engine(s.seed);
   std::vector<double> w, a;
