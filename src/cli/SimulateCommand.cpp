@@ -20,6 +20,7 @@
 #include "spectral/VerificationFile.hpp"
 #include "statespace/BaseLoads.hpp"
 #include "statespace/IntegratorChoice.hpp"
+#include "statespace/SectionLoadHistory.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
 #include "timedomain/GlobalError.hpp"
@@ -100,7 +101,13 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
   const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
   const BaseLoadRecord base_loads = record_base_loads(base_rows, res);
-  std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) { write_base_loads(f, base_rows, base_loads); };
+  // [section_loads] heights (dry): equilibrium of the part above (statespace/SectionLoadHistory).
+  const SectionLoadRows section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
+  const SectionLoadRecord section_loads = record_section_loads(section_rows, td.system, res);
+  std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) {
+    write_base_loads(f, base_rows, base_loads);
+    write_section_loads(f, section_rows, section_loads);
+  };
   if (wave_history) {
     std::vector<Eigen::VectorXd> velocity;
     for (const auto& smp : res.samples) velocity.push_back(smp.qd);
@@ -108,6 +115,7 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
         record_waves(td, wave_plan, *wave_history, wave_excitation, rec.time, velocity, base_rows));
     extra = [&, wave_record](Hdf5File& f) {
       write_base_loads(f, base_rows, base_loads);
+      write_section_loads(f, section_rows, section_loads);
       write_wave_output(f, wave_plan, *wave_record);
     };
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The structure described by one model file (models/*.toml), every quantity SI.
 // Symbols follow Faltinsen & Timokha (2016): L, l2, h1, h, d, r4, M_p, z_Cp, I_p11.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -138,6 +139,11 @@ struct Model {
 
   bool has_sea() const { return environment.sea_depth > 0.0; }
   bool has_liquid() const { return tower.inner_liquid_level > tower.shaft_bottom; }
+  /// The lowest height with neither sea water nor contained liquid above it: max(d, h1 + h), 0 when dry.
+  double lowest_dry_height() const {
+    double z = has_sea() ? environment.sea_depth : 0.0;
+    return has_liquid() ? std::max(z, tower.inner_liquid_level) : z;
+  }
 };
 
 }  // namespace monotower

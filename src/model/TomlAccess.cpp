@@ -230,6 +230,18 @@ std::string TomlReader::choice_or(const std::string& key, const std::string& fal
   throw InputError(label_, key, "\"" + v + "\"", "must be one of " + list);
 }
 
+std::vector<double> TomlReader::number_array(const std::string& key) const {
+  const toml::array* a = array(key);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    auto v = (*a)[i].value<double>();
+    if (!v || !std::isfinite(*v) || *v < 0)
+      throw InputError(label_, key, show_key(key), "must be an array of finite numbers >= 0");
+    out.push_back(*v);
+  }
+  return out;
+}
+
 const toml::array* TomlReader::array(const std::string& key) const {
   auto n = find(key);
   if (!n) throw InputError(label_, key, "(missing)", "required key: give an array");

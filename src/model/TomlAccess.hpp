@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "core/Errors.hpp"
 #include "core/OptionNames.hpp"
@@ -48,6 +49,8 @@ class TomlReader {
     return out;
   }
   const toml::array* array(const std::string& key) const;
+  /// The array of numbers at key, each finite and >= 0 (InputError naming the key otherwise).
+  std::vector<double> number_array(const std::string& key) const;
   const toml::table* table(const std::string& key) const;
   std::string show(const toml::node& n) const;
   std::string show_key(const std::string& key) const;

@@ -31,6 +31,8 @@ const std::set<std::string>& scenario_schema() {
       "load[].duration",
       "load[].peak",
       "load[].impulse",
+      "section_loads",
+      "section_loads.heights",
       "simulation",
       "simulation.duration",
       "simulation.sample_interval",
@@ -221,6 +223,24 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
     throw InputError(path, "damping.soil_model", r.show_key("damping.soil_model"),
                      "needs damping.soil_dashpots = true (it chooses how the foundation is damped)");
 
+  // [section_loads] heights: equilibrium of the part above each height (statespace/SectionLoadHistory),
+  // dry heights only in the time domain (README "Section loads in the time domain").
+  if (r.has("section_loads.heights")) {
+    const std::string key = "section_loads.heights";
+    s.section_heights = r.number_array(key);
+    const Model& m = s.model;
+    const double dry = m.lowest_dry_height();
+    if (s.section_heights.size() > kMaxSectionHeights)
+      throw InputError(path, key, std::to_string(s.section_heights.size()) + " heights",
+                       "at most " + std::to_string(kMaxSectionHeights) + " heights");
+    for (double z : s.section_heights)
+      if (z < dry || z > m.tower.length)
+        throw InputError(path, key, number_text(z),
+                         "each height must lie on the dry part of the tower, " + number_text(dry) +
+                             " <= z <= length = " + number_text(m.tower.length) +
+                             " m (a time-domain run has no hydrodynamic loads of a wet section; `rao "
+                             "--height` gives them in the frequency domain)");
+  }
   s.output_file = r.string_or("output.file", "output/" + s.name + ".h5");
   s.csv = r.boolean_or("output.csv", false);
   if (r.has("verify.expect")) {

@@ -83,13 +83,17 @@ struct DampingSettings {
   SoilModel soil_model = SoilModel::Matched;
 };
 
+/// [section_loads] heights: a bound on the count, so a typo cannot ask for millions of columns.
+constexpr std::size_t kMaxSectionHeights = 1000;
+
 struct Scenario {
   std::string name, source_file, source_text;
   std::string model_path;  // resolved
   Model model;
   InitialState initial;
   std::vector<Load> loads;
-  WaveSettings waves;  // [waves] (kind None when absent)
+  std::vector<double> section_heights;  // [section_loads] heights, m (dry: above sea and contained liquid)
+  WaveSettings waves;                   // [waves] (kind None when absent)
   SimulationSettings simulation;
   DampingSettings damping;
   std::string output_file;  // default output/<name>.h5

@@ -10,20 +10,6 @@
 #include "model/TomlAccess.hpp"
 
 namespace monotower {
-namespace {
-std::vector<double> number_array(const TomlReader& r, const std::string& key) {
-  const toml::array* a = r.array(key);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < a->size(); ++i) {
-    auto v = (*a)[i].value<double>();
-    if (!v || !std::isfinite(*v) || *v < 0)
-      throw InputError(r.label(), key, r.show_key(key), "must be an array of finite numbers >= 0");
-    out.push_back(*v);
-  }
-  return out;
-}
-}  // namespace
-
 WaveSettings read_wave_settings(const TomlReader& r, const std::string& path) {
   WaveSettings w;
   w.source_file = path;
@@ -48,8 +34,8 @@ WaveSettings read_wave_settings(const TomlReader& r, const std::string& path) {
                  : sp == "pierson-moskowitz" ? WaveSpectrumKind::PiersonMoskowitz
                                              : WaveSpectrumKind::Table;
     if (w.spectrum == WaveSpectrumKind::Table) {
-      w.table_omega = number_array(r, "waves.spectrum_omega");
-      w.table_density = number_array(r, "waves.spectrum_density");
+      w.table_omega = r.number_array("waves.spectrum_omega");
+      w.table_density = r.number_array("waves.spectrum_density");
       if (w.table_omega.size() < 3 || w.table_omega.size() != w.table_density.size())
         throw InputError(path, "waves.spectrum_density", r.show_key("waves.spectrum_density"),
                          "needs as many values as waves.spectrum_omega (at least 3)");

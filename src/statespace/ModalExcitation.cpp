@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/Constants.hpp"
@@ -27,6 +28,8 @@ void assemble_loads(const Scenario& sc, const std::function<Eigen::RowVectorXd(d
     const Eigen::Index p = td.system.F.cols();
     td.system.F.conservativeResize(n, p + 1);
     td.system.F.col(p) = col;
+    td.load_heights.push_back(
+        l.direction == LoadDirection::Horizontal ? l.z : std::numeric_limits<double>::quiet_NaN());
     // Exact pieces, so that the exact propagator integrates the pulse without error (LoadSignal.hpp).
     td.system.u.push_back(l.kind == PulseShape::Rectangular
                               ? LoadSignal::rectangular(l.start, l.duration, l.peak)

@@ -60,6 +60,9 @@ struct TimeDomainModel {
   /// displacement tolerance in metres throughout.
   Eigen::VectorXd atol_scale;
   double max_step = 0;  ///< s, for the integrator: the scenario's, at most a quarter of the shortest pulse
+  /// Per load column of system.F: the height z (m) of a horizontal point load, NaN for any other load
+  /// (vertical pulses, wave forces): the section loads count the point loads above a section.
+  std::vector<double> load_heights;
   Eigen::VectorXd mode_scale;  // s_i: eta_i (m) = s_i x the mass-normalised coordinate
   Eigen::Vector3d dashpots = Eigen::Vector3d::Zero();  // c_x (N s/m), c_r (N m s/rad), c_z (N s/m)
   /// [damping] soil_dashpots: the foundation's damping (its memory states, if any, follow the

@@ -2,6 +2,7 @@
 #include "statespace/WaveInput.hpp"
 
 #include <complex>
+#include <limits>
 
 #include "timedomain/LoadSignal.hpp"
 #include "timedomain/RadiationStateSpace.hpp"
@@ -33,6 +34,7 @@ void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistor
   if (p > 0) f.leftCols(p) = td.system.F;
   f.rightCols(n).setIdentity();
   td.system.F = f;
+  td.load_heights.resize(static_cast<std::size_t>(p + n), std::numeric_limits<double>::quiet_NaN());
   for (Eigen::Index k = 0; k < n; ++k) {
     if (piecewise_linear) {
       const Eigen::VectorXd row = modal->force.row(k).transpose();
