@@ -187,3 +187,25 @@ TEST_CASE("Per-mode loads (eigen --height): equilibrium at the base equals the s
                            {"--height", "400", "-o", out.string()});
   cli_run::check_bad_input("eigen", model, {"--height", "give -o"}, {"--height", "100"});
 }
+
+TEST_CASE("Wet section loads: the equilibrium moment converges with the basis", "[loads][waves]") {
+  // README table "Convergence with the basis, wet Draugen": at omega = 1.05 rad/s the equilibrium moment at
+  // z = 38.01 m (just above the caisson roof) and 100 m converges like the soil moment, measured 1.1e-4 and
+  // 1.2e-4 between [16, 4, 3] and [32, 8, 6] (E I W'' there: 7.7e-3 and 8e-4). Checks: the gap to
+  // [32, 8, 6] shrinks from [8, 2, 2] to [16, 4, 3] and is below 5e-4 at the shipped basis.
+  Eigen::VectorXd omega(1);
+  omega << 1.05;
+  std::vector<Eigen::VectorXcd> eq;
+  for (const char* f : {"[8, 2, 2]", "[16, 4, 3]", "[32, 8, 6]"}) {
+    const auto an = analysis("draugen.toml", {{"discretisation.beam_functions", f}});
+    ResponseOptions ro;
+    ro.heights = {38.01, 100.0};
+    eq.push_back(frequency_response(*an, omega, ro).section_moment.row(0).transpose());
+  }
+  for (int h = 0; h < 2; ++h) {
+    const double g8 = rel(eq[0](h), eq[2](h)), g16 = rel(eq[1](h), eq[2](h));
+    INFO("height " << h << ": gaps to [32, 8, 6] " << g8 << " (8), " << g16 << " (16)");
+    CHECK(g16 < g8);
+    CHECK(g16 < 5e-4);
+  }
+}

@@ -28,12 +28,7 @@ BaseReaction base_reaction(const BeamBasis& basis, const SoilSprings& soil, cons
   return r;
 }
 
-double lowest_dry_section(const TowerGeometry& geometry) {
-  const Model& m = geometry.model();
-  double z = m.has_sea() ? m.environment.sea_depth : 0.0;
-  if (m.has_liquid()) z = std::max(z, m.tower.inner_liquid_level);
-  return z;
-}
+double lowest_dry_section(const TowerGeometry& geometry) { return geometry.model().lowest_dry_height(); }
 
 SectionLoad section_load_above(const TowerGeometry& geometry, const BeamBasis& basis,
                                const Eigen::VectorXcd& b, double omega, double z, cd tip_force) {
