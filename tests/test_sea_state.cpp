@@ -110,14 +110,15 @@ TEST_CASE("rao --sea-state: the file's spectra and statistics, bad input",
   CHECK(f.read("/sea_state/base_shear/std")[0] == Approx(std::sqrt(v0)).epsilon(1e-10));
   CHECK(f.units("/sea_state/tip/spectrum") == "(m)^2 s/rad");
   CHECK(f.units("/sea_state/base_shear/most_probable_maximum") == "N");
-  // Section loads by equilibrium exist at the dry height (z = 260 m, above the sea and the contained liquid
-  // at 250 m) only: the wet 100-m column is NaN, and no sea-state channel is made of it.
+  // Section loads by equilibrium at the dry height (z = 260 m, above the sea and the contained liquid at
+  // 250 m) and at the wet 100-m height (with the hydrodynamic rows of its test fields, SectionHydro): both
+  // columns are finite and both get sea-state channels.
   const Eigen::MatrixXd sm = f.read_matrix("/loads/section_moment_real");
   REQUIRE(sm.cols() == 2);
-  CHECK(std::isnan(sm(0, 0)));
+  CHECK(std::isfinite(sm(0, 0)));
   CHECK(std::isfinite(sm(0, 1)));
   CHECK(f.units("/sea_state/section_moment_z260/std") == "N m");
-  CHECK(!f.exists("/sea_state/section_moment_z100/std"));
+  CHECK(f.units("/sea_state/section_moment_z100/std") == "N m");
 
   using cli_run::check_bad_input;
   const std::vector<std::string> g = {"--omega-from", "0.1", "--omega-to", "2", "--count", "5"};
