@@ -18,6 +18,7 @@
 #include "loads/SectionLoads.hpp"
 #include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
+#include "reference/SteppedCylinder.hpp"
 #include "reference/UniformCylinder.hpp"
 #include "response/FrequencyResponse.hpp"
 #include "response/ModeLoads.hpp"
@@ -208,4 +209,47 @@ TEST_CASE("Wet section loads: the equilibrium moment converges with the basis", 
     CHECK(g16 < g8);
     CHECK(g16 < 5e-4);
   }
+}
+
+TEST_CASE("Wet section loads: stepped caisson, matched solver, against eigenfunction matching",
+          "[loads][waves]") {
+  // The matched two-subdomain solver (Draugen-like caisson r1 = 22.5, r2 = 52.1, l2 = 38, d = 250 m) with the
+  // test fields of the section at the roof level z = l2 (their data are smooth on each wall there, so the
+  // independent reference tests/reference/SteppedCylinder, 150 + 127 modes, integrates them exactly; the
+  // roof belongs to the part below: T'(l2) = 0): A + (i/omega) B of T_V, T_M against the rigid surge xi_1
+  // and pitch xi_2 = z/L, reference A(m, n) with m the test field. Relative to |A + (i/omega) B| of each row:
+  // measured <= 8.4e-5 (q2 = 40); tolerance 5e-4 (the matched solver's basis A_11 moves by up to 5e-4 from
+  // q2 = 40 to 80, tests/test_external_trefftz.cpp; the reference's own truncation is ~3e-5).
+  const double a = 22.5, b = 52.1, c = 38.0, d = 250.0, L = 280.1, rho = 1025.0, g = 9.81;
+  const Model m = load_model_text(test_models::cylinder_toml(a, b, c, d, L), "stepped");
+  const TowerGeometry geometry(m);
+  const BeamBasis basis(m);
+  const SloshingModes modes(geometry, 0);
+  REQUIRE(basis.function(1).kind == BeamBasis::Kind::Linear);
+  const SectionHydro sh(geometry, basis, TrefftzOptions::from_model(m), modes, HydroLevel::Trefftz, {c});
+  const reference::SteppedCylinder ref(a, b, c, d, rho, g);
+  std::vector<reference::ModeShape> shapes = reference::SteppedCylinder::rigid_modes(L);
+  reference::ModeShape tv, tm;
+  tv.w = [c](double z) { return z > c ? 1.0 : 0.0; };
+  tv.dw = [](double) { return 0.0; };
+  tm.w = [c](double z) { return z > c ? z - c : 0.0; };
+  tm.dw = [](double) { return 0.0; };
+  shapes.push_back(tv);
+  shapes.push_back(tm);
+  double worst = 0.0;
+  for (double w : {0.3, 0.8, 1.5}) {
+    const SectionHydroRows rows = sh.rows(w);
+    const reference::RadiationCoefficients rr = ref.coefficients(w, shapes);
+    for (int t = 0; t < 2; ++t)
+      for (int n = 0; n < 2; ++n) {
+        const cd code = (t == 0 ? rows.shear_impedance : rows.moment_impedance)(0, n);
+        const cd refz(rr.added_mass(2 + t, n), rr.damping(2 + t, n) / w);
+        const double e = std::abs(code - refz) / std::abs(refz);
+        worst = std::max(worst, e);
+        INFO("omega " << w << ", field " << t << ", motion " << n << ": " << code << " vs " << refz);
+        CHECK(e < 5e-4);
+      }
+  }
+  INFO("worst " << worst);
+  CHECK(worst > 0.0);  // the two solutions are independent: not equal to rounding by construction
 }
