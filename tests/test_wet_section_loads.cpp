@@ -96,6 +96,7 @@ TEST_CASE("Wet section loads: uniform cylinder against MacCamy-Fuchs and the eig
   const SectionHydro sh(geometry, basis, TrefftzOptions::from_model(m), modes, HydroLevel::Trefftz, heights);
   const reference::UniformCylinder ref(a, d, rho, g);
   REQUIRE(basis.function(0).kind == BeamBasis::Kind::Constant);
+  REQUIRE(basis.function(1).kind == BeamBasis::Kind::Linear);
   for (double w : {0.3, 0.8, 1.5}) {
     const SectionHydroRows rows = sh.rows(w);
     const double k = reference::detail::propagating_root(w * w / g, d);
@@ -106,10 +107,13 @@ TEST_CASE("Wet section loads: uniform cylinder against MacCamy-Fuchs and the eig
       const cd XM = c * ((d - z) * std::tanh(k * d) / k - (1.0 - ch) / (k * k));
       const auto q = reference::detail::composite_gauss(z, d, 5.0, k);
       const auto phi = ref.wall_potential(w, reference::ModeShape::surge(), q.z);
-      cd ZV = 0.0, ZM = 0.0;
+      const auto phip = ref.wall_potential(w, reference::ModeShape::pitch(L), q.z);
+      cd ZV = 0.0, ZM = 0.0, ZVp = 0.0, ZMp = 0.0;
       for (std::size_t i = 0; i < q.z.size(); ++i) {
         ZV += -rho * kPi * a * q.w[i] * phi[i];
         ZM += -rho * kPi * a * q.w[i] * (q.z[i] - z) * phi[i];
+        ZVp += -rho * kPi * a * q.w[i] * phip[i];
+        ZMp += -rho * kPi * a * q.w[i] * (q.z[i] - z) * phip[i];
       }
       const int hi = static_cast<int>(h);
       INFO("omega " << w << ", z " << z << ": X_V " << rows.shear_excitation(hi) << " vs " << XV << ", X_M "
@@ -119,6 +123,8 @@ TEST_CASE("Wet section loads: uniform cylinder against MacCamy-Fuchs and the eig
       CHECK(rel(rows.moment_excitation(hi), XM) < 1e-6);
       CHECK(rel(rows.shear_impedance(hi, 0), ZV) < 1e-4);
       CHECK(rel(rows.moment_impedance(hi, 0), ZM) < 1e-4);
+      CHECK(rel(rows.shear_impedance(hi, 1), ZVp) < 1e-4);  // the rigid pitch xi_2 = z / L
+      CHECK(rel(rows.moment_impedance(hi, 1), ZMp) < 1e-4);
     }
   }
 }

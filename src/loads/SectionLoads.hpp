@@ -28,8 +28,8 @@ struct BaseReaction {
 BaseReaction base_reaction(const BeamBasis& basis, const SoilSprings& soil, const Eigen::Vector3d& dashpots,
                            const Eigen::VectorXcd& weights, double omega);
 
-/// Shear force and bending moment at a section z by equilibrium of the part above it (issue 11 item 2,
-/// so far for the dry part of the tower): with the time factor e^{-i omega t}, the loads on zeta > z are
+/// Shear force and bending moment at a section z by equilibrium of the part above it (issue 11 item 2;
+/// this one for dry sections, wet_section_load_above below adds the hydrodynamic rows): with the time factor e^{-i omega t}, the loads on zeta > z are
 /// the structural inertia omega^2 m w (and, with physics.rotary_inertia, omega^2 rho I w'), the point masses
 /// above z, the top body (M_p, z_Cp, I_p11 as in (56b)), gravity through the N and z_Cp M_p g terms of (56a)
 /// and a horizontal tip force P. They are the virtual work of those loads on two test fields, the
