@@ -29,11 +29,12 @@ using namespace monotower;
 using cd = std::complex<double>;
 
 namespace {
-std::unique_ptr<EigenAnalysis> analysis(const std::string& file, const std::vector<Override>& set = {}) {
+std::unique_ptr<EigenAnalysis> analysis(const std::string& file, const std::vector<Override>& set = {},
+                                        HydroLevel internal = HydroLevel::Trefftz) {
   const Model model = load_model(MONOTOWER_SOURCE_DIR "/models/" + file, set);
   AnalysisOptions ao;
   ao.external = HydroLevel::Trefftz;
-  ao.internal = HydroLevel::Trefftz;
+  ao.internal = internal;
   return std::make_unique<EigenAnalysis>(model, ao);
 }
 constexpr double kPi = 3.14159265358979323846;
@@ -69,6 +70,24 @@ TEST_CASE("Wet section loads: at the base they equal the soil reactions", "[load
         }
       }
     }
+  }
+}
+
+TEST_CASE("Wet section loads: at the base, with the strip contained liquid", "[loads][waves]") {
+  // The same global equilibrium with --internal strip (71): the strip rows of the test fields (A_int of
+  // rho pi R_i^2 T xi_j, D from T(h1 + h)) come from the same quadrature as the strip basis matrices.
+  // Measured <= 1.6e-12 (omega = 0.3..2.8); tolerance 1e-11 (the issue's 1e-6).
+  const auto an = analysis("draugen.toml", {}, HydroLevel::Strip);
+  REQUIRE(an->internal().level == HydroLevel::Strip);
+  Eigen::VectorXd omega(2);
+  omega << 0.4, 1.05;
+  ResponseOptions ro;
+  ro.heights = {0.0, 100.0};
+  const FrequencyResponse r = frequency_response(*an, omega, ro);
+  for (int k = 0; k < omega.size(); ++k) {
+    INFO("omega = " << omega(k));
+    CHECK(rel(r.section_shear(k, 0), r.base_shear(k)) < 1e-11);
+    CHECK(rel(r.section_moment(k, 0), r.overturning_moment(k)) < 1e-11);
   }
 }
 

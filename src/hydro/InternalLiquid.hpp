@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hydro/ExternalWater.hpp"
+#include "hydro/ExtraFields.hpp"
 
 namespace monotower {
 
@@ -23,8 +24,9 @@ struct InternalLiquid {
   Eigen::MatrixXd coupling;    // D, Q_s x Q, kg/m (eq. 54 with f_k(r0) = 1)
 };
 
-/// Strip level (71); D from Omega_xi = r xi(h1 + h) on the free surface.
+/// Strip level (71); D from Omega_xi = r xi(h1 + h) on the free surface. `extra` appends fields after the
+/// basis (ExtraFields.hpp): the matrices are then (Q + E) x (Q + E) and Q_s x (Q + E).
 InternalLiquid internal_strip(const TowerGeometry& geometry, const BeamBasis& basis,
-                              const SloshingModes& modes);
+                              const SloshingModes& modes, const ExtraFields* extra = nullptr);
 
 }  // namespace monotower

@@ -53,14 +53,16 @@ SectionHydro::SectionHydro(const TowerGeometry& geometry, const BeamBasis& basis
   const double zf = m.tower.inner_liquid_level;
   const bool liquid_above = std::any_of(heights_.begin(), heights_.end(), [zf](double z) { return z < zf; });
   if (!liquid_above) return;
-  if (internal_level != HydroLevel::Trefftz)
-    throw InputError("--internal", "internal", name_of(internal_level, kHydroLevelNames),
-                     "section loads below the inner liquid level need \"trefftz\" (the strip rows of the "
-                     "section test fields are not built)");
   const auto& d = m.discretisation;
-  // The same q1 and quadrature as the basis solve (HydroFactory), the test fields appended.
-  const InternalLiquid in =
-      internal_trefftz(geometry, basis, modes, d.internal_trefftz, d.quadrature_points, nullptr, &fields_);
+  // The same level, q1 and quadrature as the basis solve (HydroFactory), the test fields appended.
+  InternalLiquid in;
+  if (internal_level == HydroLevel::Trefftz)
+    in = internal_trefftz(geometry, basis, modes, d.internal_trefftz, d.quadrature_points, nullptr, &fields_);
+  else if (internal_level == HydroLevel::Strip)
+    in = internal_strip(geometry, basis, modes, &fields_);
+  else
+    throw InputError("--internal", "internal", name_of(internal_level, kHydroLevelNames),
+                     "section loads below the inner liquid level need \"strip\" or \"trefftz\"");
   for (int h = 0; h < H; ++h) {
     shear_internal_.row(h) = in.added_mass.row(Q_ + 2 * h).head(Q_);
     moment_internal_.row(h) = in.added_mass.row(Q_ + 2 * h + 1).head(Q_);

@@ -36,8 +36,9 @@ struct SectionHydroRows {
 
 class SectionHydro {
  public:
-  /// `internal_level`: the contained-liquid level of the response (Trefftz; Strip throws InputError when
-  /// the liquid lies above a height, the strip rows are not built). Heights in [0, L]; the external rows
+  /// `internal_level`: the contained-liquid level of the response (trefftz or strip, as the basis matrices
+  /// it is used with; none throws InputError when the liquid lies above a height). Heights in [0, L]; the
+  /// external rows
   /// need a sea (zero without one) and options of the Trefftz level (the same as the basis solve).
   SectionHydro(const TowerGeometry& geometry, const BeamBasis& basis, const TrefftzOptions& options,
                const SloshingModes& modes, HydroLevel internal_level, std::vector<double> heights);
