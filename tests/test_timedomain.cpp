@@ -498,7 +498,6 @@ TEST_CASE("radiation: convolution and state space agree with the exact augmented
   CHECK(en > 0.3);  // radiation is not negligible in this case
   CHECK(rc.stats.history_points == static_cast<std::size_t>(rc.stats.steps) + 1);
   CHECK(ri.stats.history_points == static_cast<std::size_t>(ri.stats.steps) + 1);
-  CHECK(rs.samples.back().x_rad.size() == sss.radiation.state_space->order);
 
   // The first-order form of the state-space variant against Z's spectrum.
   const FirstOrderForm f = first_order_form(sss, c.q0, c.v0);

@@ -109,10 +109,8 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
     write_section_loads(f, section_rows, section_loads);
   };
   if (wave_history) {
-    std::vector<Eigen::VectorXd> velocity;
-    for (const auto& smp : res.samples) velocity.push_back(smp.qd);
     auto wave_record = std::make_shared<WaveRunRecord>(
-        record_waves(td, wave_plan, *wave_history, wave_excitation, rec.time, velocity, base_rows));
+        record_waves(td, wave_plan, *wave_history, wave_excitation, res.samples, base_rows));
     extra = [&, wave_record](Hdf5File& f) {
       write_base_loads(f, base_rows, base_loads);
       write_section_loads(f, section_rows, section_loads);

@@ -23,6 +23,10 @@ SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResu
   r.modal_structural.resize(ns, td.modes);
   r.modal_sloshing.resize(ns, td.sloshing_block.rows());
   double radiated = 0, prev_power = 0, prev_t = 0;
+  Eigen::VectorXd work(M.rows());  // one buffer for the products (no allocation per sample)
+  for (auto* v : {&r.time, &r.tip, &r.tip_rotation, &r.tip_acceleration, &r.base, &r.base_rotation, &r.wall,
+                  &r.heave, &r.kinetic, &r.potential, &r.radiated})
+    v->reserve(static_cast<std::size_t>(ns));
   for (Eigen::Index i = 0; i < ns; ++i) {
     const Sample& s = res.samples[static_cast<std::size_t>(i)];
     r.time.push_back(s.t);
@@ -33,16 +37,22 @@ SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResu
     r.base_rotation.push_back(td.base_rotation.dot(s.q));
     r.wall.push_back(td.wall_elevation.dot(s.q));
     r.heave.push_back(td.heave_displacement.dot(s.q));
-    r.kinetic.push_back(0.5 * s.qd.dot(M * s.qd));
-    r.potential.push_back(0.5 * s.q.dot(K * s.q));
+    work.noalias() = M * s.qd;
+    r.kinetic.push_back(0.5 * s.qd.dot(work));
+    work.noalias() = K * s.q;
+    r.potential.push_back(0.5 * s.q.dot(work));
     // Radiated (and dissipated) work: int q'^T (f_rad + C q') dt, trapezoid over the samples.
     double power = s.f_rad.size() ? s.qd.dot(s.f_rad) : 0.0;
-    if (td.system.C.size()) power += s.qd.dot(td.system.C * s.qd);
+    if (td.system.C.size()) {
+      work.noalias() = td.system.C * s.qd;
+      power += s.qd.dot(work);
+    }
     if (i > 0) radiated += 0.5 * (power + prev_power) * (s.t - prev_t);
     prev_power = power, prev_t = s.t;
     r.radiated.push_back(radiated);
     r.modal_structural.row(i) = s.q.head(td.modes).transpose();
-    if (r.modal_sloshing.cols() > 0) r.modal_sloshing.row(i) = (td.sloshing_block * s.q).transpose();
+    if (r.modal_sloshing.cols() > 0)
+      r.modal_sloshing.row(i).noalias() = s.q.transpose() * td.sloshing_block.transpose();
   }
   return r;
 }

@@ -74,20 +74,24 @@ Eigen::MatrixXcd wave_transfer(const TimeDomainModel& td, const Eigen::VectorXd&
 
 WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
                            const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity,
-                           const BaseLoadRows& base) {
+                           const std::vector<Sample>& samples, const BaseLoadRows& base) {
   WaveRunRecord r;
-  const Eigen::Index rows = history.force.rows(), ns = static_cast<Eigen::Index>(time.size());
+  const Eigen::Index rows = history.force.rows(), ns = static_cast<Eigen::Index>(samples.size());
   const Eigen::MatrixXd fw = wave_input_matrix(td);
   r.force.resize(ns, rows);
   double work = 0, prev_power = 0;
+  Eigen::VectorXd modal_velocity(fw.cols());  // F_w^T q' (no allocation per sample)
+  r.elevation.reserve(static_cast<std::size_t>(ns));
+  r.work.reserve(static_cast<std::size_t>(ns));
   for (Eigen::Index i = 0; i < ns; ++i) {
-    const double t = time[static_cast<std::size_t>(i)];
+    const Sample& smp = samples[static_cast<std::size_t>(i)];
+    const double t = smp.t;
     r.elevation.push_back(history.at(-1, t));
     for (Eigen::Index k = 0; k < rows; ++k) r.force(i, k) = history.at(k, t);
     // Power of the wave force q'^T F_w u_w(t); trapezoid between samples.
-    const double power = velocity[static_cast<std::size_t>(i)].dot(fw * r.force.row(i).transpose());
-    if (i > 0) work += 0.5 * (power + prev_power) * (t - time[static_cast<std::size_t>(i - 1)]);
+    modal_velocity.noalias() = fw.transpose() * smp.qd;
+    const double power = r.force.row(i).dot(modal_velocity);
+    if (i > 0) work += 0.5 * (power + prev_power) * (t - samples[static_cast<std::size_t>(i - 1)].t);
     prev_power = power;
     r.work.push_back(work);
   }

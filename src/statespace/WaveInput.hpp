@@ -58,7 +58,6 @@ struct WaveRunRecord {
 /// (elastic soil) also the base_shear and overturning_moment transfer functions.
 WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
                            const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity,
-                           const BaseLoadRows& base = {});
+                           const std::vector<Sample>& samples, const BaseLoadRows& base = {});
 
 }  // namespace monotower

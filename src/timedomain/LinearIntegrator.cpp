@@ -223,7 +223,6 @@ class Assembled {
     force_balance(t, y);
     s.qdd = yp ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(yp + n_, n_))
                : Eigen::VectorXd(llt_.solve(work_));
-    if (nr_) s.x_rad = Eigen::Map<const Eigen::VectorXd>(y + 2 * n_, nr_);
     s.f_rad = fr_;
     s.f_ext = fext_;
     return s;

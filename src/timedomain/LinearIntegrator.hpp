@@ -76,8 +76,8 @@ struct IntegratorSettings {
 /// One output sample. x_rad is empty without state-space radiation.
 struct Sample {
   double t = 0.0;
-  Eigen::VectorXd q, qd, qdd;
-  Eigen::VectorXd x_rad;
+  Eigen::VectorXd q, qd, qdd;  // (the radiation states are not kept: nothing reads them, and at 20 Hz over
+                               // 3 h they were a third of a run's memory)
   Eigen::VectorXd f_rad;  ///< generalised radiation force P^T f_r (n)
   Eigen::VectorXd f_ext;  ///< F u(t) (n)
 };
