@@ -1,5 +1,5 @@
 // `monotower rao MODEL --omega-from A --omega-to B --count N [-o FILE.h5|.csv] [--soil-dashpots]
-// [--sea-state SPEC [--duration D]]`: transfer functions per metre of wave amplitude
+// [--sea-state SPEC [--duration D]] [--hydro FILE.h5] [--no-cache]`: transfer functions per metre of wave amplitude
 // (response/FrequencyResponse.hpp): tip displacement and acceleration, base shear and overturning moment
 // (soil reactions, with their global-equilibrium check), inner free-surface elevation at the shaft wall,
 // heave, and the excitation X(omega); with a sea state, the response spectra and their short-term
@@ -104,12 +104,15 @@ int run_rao(const RaoArgs& a) {
   if (a.dashpots && model.soil.rigid)
     throw InputError(a.model.path, "--soil-dashpots with soil.rigid", "true",
                      "dashpots need an elastic soil");
-  EigenAnalysis an(model, a.model.analysis());
+  // A, B, X, A33, B33, X_3 from the model's database (--hydro, the cache or computed; stored after).
+  const OpenedHydro hydro = a.model.open_hydro_for(model);
+  EigenAnalysis an(model, a.model.analysis(), hydro.database);
   const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(grid.data(), Eigen::Index(grid.size()));
   ResponseOptions ro;
   ro.soil_dashpots = a.dashpots;
   ro.heights = a.heights;
   const FrequencyResponse r = frequency_response(an, omega, ro);
+  store_hydro(hydro);
   double eq = 0;  // the global-equilibrium check of the base loads
   for (int k = 0; r.base_loads && k < a.grid.count; ++k) {
     eq = std::max(eq, std::abs(r.base_shear(k) - r.base_shear_equilibrium(k)) /

@@ -64,6 +64,8 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
                         sc.simulation.duration, sc.simulation.sample_interval);
   for (const auto& w : wave_plan.warnings) std::cerr << "warning: " << w << "\n";
   EigenAnalysis an(sc.model, opt, std::move(hydro));
+  if (sc.waves.kind != WaveKind::None && sc.waves.excitation == WaveExcitationKind::Trefftz)
+    an.hydro().require_excitation(sc.source_file, "waves.excitation");
   TimeDomainModel td = build_time_domain(an, sc);
   const int reported_modes = std::min(td.modes, 12);
   std::vector<Mode> coupled = an.coupled_modes(reported_modes);
@@ -75,7 +77,8 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   Eigen::MatrixXcd wave_excitation;
   if (sc.waves.kind != WaveKind::None) {
     // X(omega) from the producer of waves.excitation on the table grid of the components.
-    const ExcitationCoefficients x = waves::wave_excitation_table(wave_plan, an.geometry(), an.basis());
+    const ExcitationCoefficients x =
+        waves::wave_excitation_table(wave_plan, an.geometry(), an.basis(), an.hydro(), sc.source_file);
     wave_excitation = waves::excitation_at_components(wave_plan, x);
     wave_history = std::make_shared<const waves::WaveHistory>(waves::synthesise(wave_plan, x));
     add_wave_force(td, wave_history, sc.simulation.integrator == IntegratorKind::Exact);

@@ -26,8 +26,9 @@ std::string canonical_hydro_inputs(const Model& m, const TowerGeometry& geometry
   auto put = [&](const std::string& k, const std::string& v) { s += k + " = " + v + "\n"; };
   put("software_version", MONOTOWER_VERSION);
   // Bumped whenever a change of the solvers changes their numbers (even in the last digits), so that no
-  // cache entry of the older code is read: 2 = glibc j0/j1/y0/y1 in the Hankel functions.
-  put("hydro.solver_revision", "2");
+  // cache entry of the older code is read: 2 = glibc j0/j1/y0/y1 in the Hankel functions; 3 = the Haskind
+  // X(omega) stored with every sample and in the panels' acceptance (issue 11; file format 3).
+  put("hydro.solver_revision", "3");
   put("hydro.external", name_of(external_level, kHydroLevelNames));
   put("hydro.internal", name_of(internal_level, kHydroLevelNames));
   const auto& e = m.environment;

@@ -1,11 +1,11 @@
 #include "hydro/HydroProblem.hpp"
 
 #include <limits>
-#include <tuple>
 
 #include "hydro/ExternalTrefftz.hpp"
 #include "hydro/HydroFactory.hpp"
 #include "hydro/HydroInputs.hpp"
+#include "hydro/TrefftzExcitation.hpp"
 
 namespace monotower {
 
@@ -20,6 +20,10 @@ HydroProblem::HydroProblem(const Model& model, HydroLevel external, HydroLevel i
   limits_.level = external_->level();
   limits_.q = basis_.size();
   limits_.frequency_dependent = external == HydroLevel::Trefftz && model_.has_sea();
+  // The Haskind X of the same solves: only the Trefftz solver gives the far field, only sea water a wave.
+  limits_.excitation = limits_.frequency_dependent;
+  if (limits_.excitation)
+    limits_.excitation_phase = {geometry_.r3(), model_.environment.gravity, model_.environment.sea_depth};
   if (external == HydroLevel::Trefftz && model_.has_sea() && !model_.soil.rigid) {
     heave_ = std::make_unique<HeaveRadiation>(geometry_, HeaveOptions::from_model(model_));
     limits_.heave = true;
@@ -33,6 +37,10 @@ HydroSample HydroProblem::solve_horizontal(double omega) const {
     const RadiationResult r = t->radiation(omega);  // A and B from one solve
     s.A = r.added_mass;
     s.B = 0.5 * (r.damping + r.damping.transpose());
+    if (limits_.excitation) {
+      const auto& e = model_.environment;
+      s.X = haskind_horizontal(r, e.water_density, e.gravity, e.sea_depth);  // same solve, no extra work
+    }
   } else {
     s.A = external_->added_mass(omega);
     s.B = external_->damping(omega);
@@ -40,15 +48,23 @@ HydroSample HydroProblem::solve_horizontal(double omega) const {
   return s;
 }
 
-std::pair<double, double> HydroProblem::solve_heave(double omega) const {
-  if (!heave_) return {0.0, 0.0};
+HeaveSample HydroProblem::solve_heave(double omega) const {
+  HeaveSample out;
+  if (!heave_) return out;
   const HeaveRadiationResult h = heave_->radiation(omega);
-  return {h.added_mass, h.damping};
+  out.a33 = h.added_mass;
+  out.b33 = h.damping;
+  const auto& e = model_.environment;
+  if (limits_.excitation) out.x3 = haskind_heave(h, e.water_density, e.gravity, e.sea_depth);
+  return out;
 }
 
 HydroSample HydroProblem::solve(double omega) const {
   HydroSample s = solve_horizontal(omega);
-  std::tie(s.a33, s.b33) = solve_heave(omega);
+  const HeaveSample h = solve_heave(omega);
+  s.a33 = h.a33;
+  s.b33 = h.b33;
+  s.x3 = h.x3;
   return s;
 }
 

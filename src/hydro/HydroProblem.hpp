@@ -31,9 +31,10 @@ class HydroProblem {
   /// The canonical hydro inputs of this problem (HydroInputs.hpp).
   const std::string& inputs() const { return inputs_; }
   /// One fresh solve at omega > 0: A, B (B symmetrised: the near-field integral is symmetric up to
-  /// quadrature); the heave A33, B33 (0 without heave).
+  /// quadrature) and the Haskind X of its far field (TrefftzExcitation.hpp; with sea water at the Trefftz
+  /// level); the heave A33, B33, X_3 (0 without heave).
   HydroSample solve_horizontal(double omega) const;
-  std::pair<double, double> solve_heave(double omega) const;
+  HeaveSample solve_heave(double omega) const;
   /// A(0), A(inf), A33(inf) into L.
   void solve_limits(HydroLimits& L) const;
   /// Both, as a HydroDatabase solves a panel node.

@@ -11,7 +11,7 @@
 
 namespace monotower {
 namespace {
-constexpr const char* kFormat = "monotower hydro database 2";
+constexpr const char* kFormat = "monotower hydro database 3";
 
 Eigen::RowVectorXd flat(const Eigen::MatrixXd& m) {
   Eigen::RowVectorXd r(m.size());
@@ -40,6 +40,9 @@ void write_hydro_database(Hdf5File& f, const HydroDatabase& db) {
     lohi.row(static_cast<Eigen::Index>(i)) << panels[i].lo, panels[i].hi, double(panels[i].nodes.size());
   Eigen::MatrixXd A(static_cast<Eigen::Index>(all.size()), q * q), B(A.rows(), q * q);
   std::vector<double> omega, a33, b33;
+  const bool x = db.limits().excitation;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::MatrixXd Xre(x ? A.rows() : 0, q), Xim(Xre.rows(), q), X3(Xre.rows(), 2);
   for (std::size_t k = 0; k < all.size(); ++k) {
     // An exact sample without its horizontal part (only A33, B33 solved): NaN rows.
     const bool h = all[k]->A.size() > 0;
@@ -47,6 +50,15 @@ void write_hydro_database(Hdf5File& f, const HydroDatabase& db) {
         h ? flat(all[k]->A) : Eigen::RowVectorXd::Constant(q * q, std::numeric_limits<double>::quiet_NaN());
     B.row(static_cast<Eigen::Index>(k)) =
         h ? flat(all[k]->B) : Eigen::RowVectorXd::Constant(q * q, std::numeric_limits<double>::quiet_NaN());
+    if (x) {
+      const auto i = static_cast<Eigen::Index>(k);
+      const bool hx = h && all[k]->X.size() == q;
+      Xre.row(i) =
+          hx ? Eigen::RowVectorXd(all[k]->X.real().transpose()) : Eigen::RowVectorXd::Constant(q, nan);
+      Xim.row(i) =
+          hx ? Eigen::RowVectorXd(all[k]->X.imag().transpose()) : Eigen::RowVectorXd::Constant(q, nan);
+      X3.row(i) << all[k]->x3.real(), all[k]->x3.imag();
+    }
     omega.push_back(all[k]->omega);
     a33.push_back(all[k]->a33);
     b33.push_back(all[k]->b33);
@@ -60,6 +72,16 @@ void write_hydro_database(Hdf5File& f, const HydroDatabase& db) {
   f.write("/database/damping", B, "kg/s", "B(omega) per node, Q x Q row-major in each row");
   f.write("/database/heave_added_mass", a33, "kg", "A33(omega) per node");
   f.write("/database/heave_damping", b33, "kg/s", "B33(omega) per node");
+  f.attribute("/database", "excitation", x ? "true" : "false");
+  f.attribute("/database", "excitation_phase_radius", L.excitation_phase.radius);
+  f.attribute("/database", "excitation_phase_gravity", L.excitation_phase.gravity);
+  f.attribute("/database", "excitation_phase_depth", L.excitation_phase.depth);
+  if (x) {
+    f.write("/database/excitation_real", Xre, "N/m",
+            "Re X_k(omega) per node (Haskind, same solve), Q per row");
+    f.write("/database/excitation_imag", Xim, "N/m", "Im X_k(omega) per node");
+    f.write("/database/heave_excitation", X3, "N/m", "X_3(omega) per node: real, imaginary");
+  }
   // The limits only once solved (an eigen-analysis needs none; a later run solves them when it does).
   const bool limits = L.added_mass_zero.size() > 0 && L.added_mass_infinity.size() > 0;
   f.attribute("/database", "limits", limits ? "true" : "false");
@@ -88,6 +110,8 @@ void write_hydro_database(Hdf5File& f, const HydroDatabase& db) {
   f.attribute("/database", "tol_added_mass", o.tol_added_mass);
   f.attribute("/database", "tol_damping", o.tol_damping);
   f.attribute("/database", "floor_damping", o.floor_damping);
+  f.attribute("/database", "tol_excitation", o.tol_excitation);
+  f.attribute("/database", "floor_excitation", o.floor_excitation);
 }
 
 std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, const std::string& expected,
@@ -111,6 +135,10 @@ std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, cons
       throw InputError(path, "/database level", r.attribute_string("/database", "level"), "a hydro level");
     L.heave = r.attribute_string("/database", "heave") == "true";
     L.frequency_dependent = r.attribute_string("/database", "frequency_dependent") == "true";
+    L.excitation = r.attribute_string("/database", "excitation") == "true";
+    L.excitation_phase.radius = r.attribute_double("/database", "excitation_phase_radius");
+    L.excitation_phase.gravity = r.attribute_double("/database", "excitation_phase_gravity");
+    L.excitation_phase.depth = r.attribute_double("/database", "excitation_phase_depth");
     if (r.attribute_string("/database", "limits") == "true") {
       L.added_mass_zero = r.read_matrix("/database/added_mass_zero");
       L.added_mass_infinity = r.read_matrix("/database/added_mass_infinity");
@@ -133,14 +161,21 @@ std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, cons
     o.tol_added_mass = r.attribute_double("/database", "tol_added_mass");
     o.tol_damping = r.attribute_double("/database", "tol_damping");
     o.floor_damping = r.attribute_double("/database", "floor_damping");
+    o.tol_excitation = r.attribute_double("/database", "tol_excitation");
+    o.floor_excitation = r.attribute_double("/database", "floor_excitation");
     const Eigen::MatrixXd lohi = r.read_matrix("/database/panels");
     const std::vector<double> omega = r.read("/database/omega");
     const std::vector<double> a33 = r.read("/database/heave_added_mass"),
                               b33 = r.read("/database/heave_damping");
-    Eigen::MatrixXd A, B;
+    Eigen::MatrixXd A, B, Xre, Xim, X3;
     if (!omega.empty()) {
       A = r.read_matrix("/database/added_mass");
       B = r.read_matrix("/database/damping");
+      if (L.excitation) {
+        Xre = r.read_matrix("/database/excitation_real");
+        Xim = r.read_matrix("/database/excitation_imag");
+        X3 = r.read_matrix("/database/heave_excitation");
+      }
     }
     const std::size_t P = lohi.size() ? static_cast<std::size_t>(lohi.rows()) : 0;
     std::size_t in_panels = 0;
@@ -151,7 +186,10 @@ std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, cons
     }
     if (omega.size() < in_panels || a33.size() != omega.size() || b33.size() != omega.size() ||
         (omega.size() && (A.rows() != static_cast<Eigen::Index>(omega.size()) || A.cols() != q * q ||
-                          B.rows() != A.rows() || B.cols() != A.cols())))
+                          B.rows() != A.rows() || B.cols() != A.cols())) ||
+        (omega.size() && L.excitation &&
+         (Xre.rows() != A.rows() || Xre.cols() != q || Xim.rows() != A.rows() || Xim.cols() != q ||
+          X3.rows() != A.rows() || X3.cols() != 2)))
       throw InputError(path, "/database", "inconsistent dataset sizes",
                        "a file written by `monotower hydro`");
     auto sample = [&](std::size_t k) {
@@ -160,6 +198,15 @@ std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, cons
       if (q > 0 && !std::isnan(A(static_cast<Eigen::Index>(k), 0))) {  // NaN: only heave was solved
         s.A = unflat(A, static_cast<Eigen::Index>(k), q);
         s.B = unflat(B, static_cast<Eigen::Index>(k), q);
+        if (L.excitation) {
+          const auto i = static_cast<Eigen::Index>(k);
+          s.X.resize(q);
+          s.X.real() = Xre.row(i).transpose();
+          s.X.imag() = Xim.row(i).transpose();
+        }
+      }
+      if (L.excitation) {
+        s.x3 = {X3(static_cast<Eigen::Index>(k), 0), X3(static_cast<Eigen::Index>(k), 1)};
       }
       s.a33 = a33[k];
       s.b33 = b33[k];

@@ -7,10 +7,7 @@
 
 #include "core/Errors.hpp"
 #include "core/IndependentJobs.hpp"
-#include "hydro/ExternalTrefftz.hpp"
-#include "hydro/HeaveRadiation.hpp"
-#include "hydro/HydroFactory.hpp"
-#include "hydro/TrefftzExcitation.hpp"
+#include "hydro/HydroDatabase.hpp"
 #include "loads/SectionLoads.hpp"
 #include "structure/FoundationImpedance.hpp"
 
@@ -24,14 +21,13 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   const Model& model = an.model();
   if (!model.has_sea())
     throw InputError(model.source_file, "environment.sea_depth", "0", "a wave response needs sea water");
-  // The Trefftz solver itself: the excitation needs the far field of each solve, which the hydro
-  // database does not hold (yet; issue 11), so the response solves afresh at its own frequencies.
+  // A, B, X, A33, B33, X_3 of one radiation solve per frequency, from the model's database (the one owner
+  // of the hydrodynamics: exact samples, kept, so a warm run reads them back from the cache).
   if (an.external().level() != HydroLevel::Trefftz)
     throw InputError("--external", "external", name_of(an.external().level(), kHydroLevelNames),
                      "the wave response needs \"trefftz\" (radiation damping and excitation)");
-  const std::unique_ptr<ExternalWater> own_external =
-      make_external(an.geometry(), an.basis(), HydroLevel::Trefftz);
-  const auto* external = dynamic_cast<const TrefftzExternal*>(own_external.get());
+  const HydroDatabase& hydro = an.hydro();
+  hydro.require_excitation(model.source_file, "rao excitation");
   for (int k = 0; k < omega.size(); ++k)
     if (!(omega(k) > 0.0) || !std::isfinite(omega(k)))
       throw InputError("rao", "omega", std::to_string(omega(k)), "must be finite and > 0 rad/s");
@@ -39,8 +35,7 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
     if (!(z >= 0.0 && z <= an.basis().length()))
       throw InputError(model.source_file, "--height", std::to_string(z),
                        "must lie on the tower, 0 <= z <= L = " + std::to_string(an.basis().length()) + " m");
-  const double rho = model.environment.water_density, g = model.environment.gravity;
-  const double d = model.environment.sea_depth, L = an.basis().length();
+  const double L = an.basis().length();
   const BeamBasis& basis = an.basis();
   const StructuralMatrices& st = an.structure();
   const InternalLiquid& in = an.internal();
@@ -59,10 +54,9 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   Eigen::VectorXd kappa(Qs);
   for (int k = 0; k < Qs; ++k) kappa(k) = sl.kappa(k);
 
-  // Heave: its own radiation problem (its far field gives X_3, also on rigid soil; the database holds
-  // A33, B33 but not yet the excitation, issue 11).
-  const auto own_heave = std::make_unique<HeaveRadiation>(an.geometry(), HeaveOptions::from_model(model));
-  const HeaveRadiation* heave = own_heave.get();
+  // Heave: the database holds A33, B33, X_3 on elastic soil only (a rigid soil has no heave freedom, and
+  // the database solves no heave problem for it): X_3 is NaN there.
+  const bool heave = hydro.has_heave();
   const double heave_mass = model.top_body.mass + an.geometry().beam_mass() + an.geometry().liquid_mass();
   const double kv = st.soil.rigid ? 0.0 : an.heave_stiffness();
 
@@ -92,12 +86,14 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
     const double w = omega(k), w2 = w * w;
     const Eigen::Vector3d dashpots = impedance ? impedance->dashpots_at(w) : Eigen::Vector3d::Zero().eval();
     const Eigen::MatrixXd Csoil = dashpots[0] * w0 * w0.transpose() + dashpots[1] * r0 * r0.transpose();
-    const RadiationResult r = external->radiation(w);  // A, B and the far field of one solve
-    const Eigen::VectorXcd X = haskind_horizontal(r, rho, g, d);
-    const Eigen::MatrixXd MB = st.mass + in.added_mass + r.added_mass;
+    const HydroSample r = hydro.sample(w);  // A, B and the Haskind X of one solve (exact read)
+    // (Per-frequency solves that the database does not hold, e.g. section test fields at wet heights,
+    // belong here, beside the read of the sample at w.)
+    const Eigen::VectorXcd& X = r.X;
+    const Eigen::MatrixXd MB = st.mass + in.added_mass + r.A;
     Eigen::MatrixXcd S(n, n);
     S.topLeftCorner(Q, Q).real() = st.stiffness - w2 * MB;
-    S.topLeftCorner(Q, Q).imag() = -w * (r.damping + Csoil);
+    S.topLeftCorner(Q, Q).imag() = -w * (r.B + Csoil);
     if (Qs > 0) {
       S.topRightCorner(Q, Qs) = (-w2 * in.coupling.transpose()).cast<cd>();
       S.bottomLeftCorner(Qs, Q) = (-w2 * in.coupling).cast<cd>();
@@ -124,19 +120,16 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
     }
     out.wall_elevation(k) = kappa.cast<cd>().dot(beta);  // f_k(r0) = 1 (SloshingModes.hpp)
 
-    const HeaveRadiationResult hr = heave->radiation(w);
-    out.excitation.heave(k) = haskind_heave(hr, rho, g, d);
-    if (!st.soil.rigid)
-      out.heave(k) = out.excitation.heave(k) /
-                     cd(kv - w2 * (heave_mass + hr.added_mass), -w * (hr.damping + dashpots[2]));
+    out.excitation.heave(k) = heave ? r.x3 : nan;
+    if (heave) out.heave(k) = r.x3 / cd(kv - w2 * (heave_mass + r.a33), -w * (r.b33 + dashpots[2]));
 
     if (out.base_loads) {
       const BaseReaction br = base_reaction(basis, st.soil, dashpots, b, w);
       out.base_shear(k) = br.shear;
       out.overturning_moment(k) = br.moment;
       // every other load on the rigid translation and the rigid rotation about O
-      Eigen::VectorXcd others = X + w2 * (MB.cast<cd>() * b) + cd(0.0, w) * (r.damping.cast<cd>() * b) -
-                                st.geometric.cast<cd>() * b;
+      Eigen::VectorXcd others =
+          X + w2 * (MB.cast<cd>() * b) + cd(0.0, w) * (r.B.cast<cd>() * b) - st.geometric.cast<cd>() * b;
       if (Qs > 0) others += w2 * (in.coupling.transpose().cast<cd>() * beta);
       out.base_shear_equilibrium(k) = others(0);
       out.overturning_moment_equilibrium(k) = L * others(1);

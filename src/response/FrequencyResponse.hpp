@@ -2,12 +2,14 @@
 // Response stage (after eigen/): the linear frequency-domain response of the tower to a regular incident
 // wave of unit amplitude (WaveExcitation.hpp conventions: time factor e^{-i omega t}, elevation
 // Re{e^{-i omega t}} at the axis). For every omega, with the matrices of (58) and the Trefftz A(omega),
-// B(omega) and X(omega) of ONE radiation solve (X by the Haskind relation, TrefftzExcitation.hpp):
+// B(omega) and X(omega) of ONE radiation solve (X by the Haskind relation, TrefftzExcitation.hpp), read
+// as exact samples from the analysis' HydroDatabase (the one owner of the hydrodynamics; a warm cache
+// gives the same bits without a solve):
 //   [ K - omega^2 M_B(omega) - i omega (B(omega) + C_soil)   -omega^2 D^T        ] [ b    ]   [ X ]
 //   [ -omega^2 D                                             E_A - omega^2 E_B   ] [ beta ] = [ 0 ],
 // K = M_A (56a) with the soil springs, M_B = structural + internal + A(omega), D the sloshing coupling (54),
 // C_soil the foundation dashpots when enabled; heave on its own:
-//   x3 = X_3 / (k_v - omega^2 (M + A33) - i omega (B33 + c_z)).
+//   x3 = X_3 / (k_v - omega^2 (M + A33) - i omega (B33 + c_z))   (elastic soil; rigid: x3 = 0, X_3 NaN).
 // Outputs are transfer functions per metre of wave amplitude.
 #include <Eigen/Dense>
 #include <complex>
@@ -45,7 +47,8 @@ struct FrequencyResponse {
   bool base_loads = false;        // false on rigid soil (no xi_1, xi_2 rows; no soil reactions)
 };
 
-/// Throws InputError unless the external level is "trefftz" with sea water, or the grid is not > 0.
+/// Throws InputError unless the external level is "trefftz" with sea water (the database has X), or the
+/// grid is not > 0.
 FrequencyResponse frequency_response(const EigenAnalysis& analysis, const Eigen::VectorXd& omega,
                                      const ResponseOptions& options = {});
 

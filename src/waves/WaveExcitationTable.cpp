@@ -2,19 +2,17 @@
 #include "waves/WaveExcitationTable.hpp"
 
 #include "geometry/TowerGeometry.hpp"
+#include "hydro/HydroDatabase.hpp"
 #include "hydro/StripExcitation.hpp"
-#include "hydro/TrefftzExcitation.hpp"
 
 namespace monotower::waves {
 
 ExcitationCoefficients wave_excitation_table(const WavePlan& plan, const TowerGeometry& geometry,
-                                             const BeamBasis& basis) {
+                                             const BeamBasis& basis, const HydroDatabase& hydro,
+                                             const std::string& source) {
   const Eigen::VectorXd grid = excitation_table_grid(plan);
-  if (plan.settings.excitation == WaveExcitationKind::Trefftz) {
-    const Model& m = geometry.model();
-    return trefftz_excitation(geometry, basis, TrefftzOptions::from_model(m), HeaveOptions::from_model(m),
-                              grid, ExcitationMethod::Haskind);
-  }
+  if (plan.settings.excitation == WaveExcitationKind::Trefftz)
+    return hydro.excitation(grid, false, source, "waves.excitation");
   return strip_excitation(geometry, basis, grid);
 }
 
