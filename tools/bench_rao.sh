@@ -1,24 +1,44 @@
 #!/usr/bin/env bash
-# Speed benchmark of `monotower rao` (issue 11, target: 200 frequencies for Draugen <= 2 s cold; a
-# benchmark, not a timed test): whole-process wall and CPU (user + sys) seconds of REPEAT runs, their
-# medians, and the machine load (uptime) before and after: the machine is shared, its wall clock under load
-# overstates the cost, the CPU time does not.
-# Usage: bash tools/bench_rao.sh [MONOTOWER_BINARY] [REPEAT]   (default build/monotower, 3)
+# Speed benchmark of `monotower rao` (issue 11, targets: 200 frequencies for Draugen <= 2 s cold, <= 0.2 s
+# warm; a benchmark, not a timed test): whole-process wall and CPU (user + sys) seconds of REPEAT runs and
+# their medians, for
+#   cold  a private, emptied $MONOTOWER_CACHE before every run (A, B, X solved: 200 exact samples);
+#   warm  the entry the cold runs left (the exact samples read back, no solve);
+#   OLD   (optional) another build in the same run, e.g. the previous main, with its own emptied cache;
+# and the machine load (uptime) before and after: the machine is shared, its wall clock under load
+# overstates the cost, the CPU time less so.
+# Usage: bash tools/bench_rao.sh [MONOTOWER_BINARY] [REPEAT] [OLD_BINARY]   (default build/monotower, 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${1:-build/monotower}
 REPEAT=${2:-3}
+OLD=${3:-}
 MODEL=models/draugen.toml
 [ -x "$BIN" ] || { echo "bench_rao: no executable $BIN (build it first)" >&2; exit 2; }
+[ -z "$OLD" ] || [ -x "$OLD" ] || { echo "bench_rao: no executable $OLD" >&2; exit 2; }
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 TIMEFORMAT='%R %U %S'
+
+# bench LABEL BINARY COLD(1|0): REPEAT runs, prints the medians
+bench() {
+  local label=$1 bin=$2 cold=$3 out="" t
+  for _ in $(seq "$REPEAT"); do
+    if [ "$cold" = 1 ]; then rm -rf "$OUT/cache-$label"; fi
+    t=$( { time MONOTOWER_CACHE="$OUT/cache-$label" "$bin" rao "$MODEL" --omega-from 0.2 --omega-to 3.0 \
+            --count 200 -o "$OUT/rao-$label.h5" > /dev/null 2>&1; } 2>&1 )
+    out+="$(awk -v t="$t" 'BEGIN { split(t, a, " "); printf "%.3f %.3f", a[1], a[2] + a[3] }')"$'\n'
+  done
+  local wall cpu
+  wall=$(echo -n "$out" | sort -n -k1 | awk -v n="$REPEAT" '{ w[NR] = $1 } END { print w[int((n + 1) / 2)] }')
+  cpu=$(echo -n "$out" | sort -n -k2 | awk -v n="$REPEAT" '{ c[NR] = $2 } END { print c[int((n + 1) / 2)] }')
+  printf "%-10s %-40s median wall %6.3f s, CPU %6.3f s (%d runs)\n" "$label" "$bin" "$wall" "$cpu" "$REPEAT"
+}
+
+echo "rao $MODEL, 200 frequencies 0.2..3 rad/s (targets: cold <= 2 s, warm <= 0.2 s)"
 echo "load before: $(uptime)"
-out=""
-for _ in $(seq "$REPEAT"); do
-  t=$( { time "$BIN" rao "$MODEL" --omega-from 0.2 --omega-to 3.0 --count 200 -o "$OUT/rao.h5" > /dev/null 2>&1; } 2>&1 )
-  out+="$(awk -v t="$t" 'BEGIN { split(t, a, " "); printf "%.3f %.3f", a[1], a[2] + a[3] }')"$'\n'
-done
-echo -n "$out" | sort -n -k1 | awk -v n="$REPEAT" '{ w[NR] = $1 } END { printf "rao %s, 200 frequencies: median wall %.3f s of %d runs\n", "'"$MODEL"'", w[int((n + 1) / 2)], n }'
-echo -n "$out" | sort -n -k2 | awk -v n="$REPEAT" '{ c[NR] = $2 } END { printf "median CPU %.3f s (target <= 2 s cold)\n", c[int((n + 1) / 2)] }'
+[ -z "$OLD" ] || bench old "$OLD" 1
+bench cold "$BIN" 1
+bench warm "$BIN" 0
+echo "cache entry: $(du -h "$OUT"/cache-cold/*.h5 | cut -f1)"
 echo "load after: $(uptime)"
