@@ -2,6 +2,7 @@
 #include "statespace/WaveInput.hpp"
 
 #include <complex>
+#include <limits>
 
 #include "timedomain/LoadSignal.hpp"
 #include "timedomain/RadiationStateSpace.hpp"
@@ -20,24 +21,29 @@ Eigen::MatrixXd wave_input_matrix(const TimeDomainModel& td) {
 
 void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
                     bool piecewise_linear) {
+  // The modal forces g(t) = F_w u_w(t), one per DOF, instead of the Q + 1 generalised forces: the same
+  // load (interpolation between the samples is linear in the samples, so it commutes with F_w), half the
+  // channels on Draugen (12 against 24), and their histories projected once by one matrix product.
   const Eigen::MatrixXd fw = wave_input_matrix(td);
+  auto modal = std::make_shared<waves::WaveHistory>();
+  modal->dt = history->dt;
+  modal->elevation = history->elevation;
+  modal->force = fw * history->force;
   const Eigen::Index n = fw.rows(), p = td.system.F.cols();
-  Eigen::MatrixXd f(n, p + fw.cols());
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n, p + n);
   if (p > 0) f.leftCols(p) = td.system.F;
-  f.rightCols(fw.cols()) = fw;
+  f.rightCols(n).setIdentity();
   td.system.F = f;
-  if (piecewise_linear) {
-    std::vector<double> t(static_cast<std::size_t>(history->samples()));
-    for (Eigen::Index n = 0; n < history->samples(); ++n) t[static_cast<std::size_t>(n)] = history->time(n);
-    for (Eigen::Index k = 0; k < fw.cols(); ++k) {
-      const Eigen::VectorXd row = history->force.row(k).transpose();
-      td.system.u.push_back(
-          LoadSignal::piecewise_linear(t, std::vector<double>(row.data(), row.data() + row.size())));
+  td.load_heights.resize(static_cast<std::size_t>(p + n), std::numeric_limits<double>::quiet_NaN());
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (piecewise_linear) {
+      const Eigen::VectorXd row = modal->force.row(k).transpose();
+      td.system.u.push_back(LoadSignal::uniform_samples(
+          0.0, modal->dt, std::vector<double>(row.data(), row.data() + row.size())));
+    } else {
+      td.system.u.push_back([modal, k](double t) { return modal->at(k, t); });
     }
-    return;
   }
-  for (Eigen::Index k = 0; k < fw.cols(); ++k)
-    td.system.u.push_back([history, k](double t) { return history->at(k, t); });
 }
 
 Eigen::MatrixXcd wave_transfer(const TimeDomainModel& td, const Eigen::VectorXd& omega,
@@ -68,20 +74,24 @@ Eigen::MatrixXcd wave_transfer(const TimeDomainModel& td, const Eigen::VectorXd&
 
 WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
                            const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<double>& time, const std::vector<Eigen::VectorXd>& velocity,
-                           const BaseLoadRows& base) {
+                           const std::vector<Sample>& samples, const BaseLoadRows& base) {
   WaveRunRecord r;
-  const Eigen::Index rows = history.force.rows(), ns = static_cast<Eigen::Index>(time.size());
+  const Eigen::Index rows = history.force.rows(), ns = static_cast<Eigen::Index>(samples.size());
   const Eigen::MatrixXd fw = wave_input_matrix(td);
   r.force.resize(ns, rows);
   double work = 0, prev_power = 0;
+  Eigen::VectorXd modal_velocity(fw.cols());  // F_w^T q' (no allocation per sample)
+  r.elevation.reserve(static_cast<std::size_t>(ns));
+  r.work.reserve(static_cast<std::size_t>(ns));
   for (Eigen::Index i = 0; i < ns; ++i) {
-    const double t = time[static_cast<std::size_t>(i)];
+    const Sample& smp = samples[static_cast<std::size_t>(i)];
+    const double t = smp.t;
     r.elevation.push_back(history.at(-1, t));
     for (Eigen::Index k = 0; k < rows; ++k) r.force(i, k) = history.at(k, t);
     // Power of the wave force q'^T F_w u_w(t); trapezoid between samples.
-    const double power = velocity[static_cast<std::size_t>(i)].dot(fw * r.force.row(i).transpose());
-    if (i > 0) work += 0.5 * (power + prev_power) * (t - time[static_cast<std::size_t>(i - 1)]);
+    modal_velocity.noalias() = fw.transpose() * smp.qd;
+    const double power = r.force.row(i).dot(modal_velocity);
+    if (i > 0) work += 0.5 * (power + prev_power) * (t - samples[static_cast<std::size_t>(i - 1)].t);
     prev_power = power;
     r.work.push_back(work);
   }
