@@ -28,9 +28,8 @@
 //   X, X_3:  |c_{n-1}| + |c_{n-2}| <= tol_excitation max(max_nodes |X|, floor max_nodes omega^2 |A|_F)
 //                                                                                     (1e-7, floor 1e-3)
 //            (of X exp(i K r3), ExcitationPhase; real and imaginary parts interpolated together, the
-//            coefficients' complex moduli; the
-//            floor: the inertia force scale omega^2 |A| of a unit wave, as the damping's; at high omega X
-//            decays like exp(-K d) and carries only rounding noise; X_3 with |A33|)
+//            coefficients' complex moduli; the floor, the inertia force scale omega^2 |A| of a unit wave,
+//            plays the damping floor's part where |X| falls far below it; X_3 with |A33|)
 // (the damping floor: where B << omega A, at high frequencies, B decays like exp(-2 K d) and carries only
 // rounding noise). An octave whose 33 points do not pass is halved (at most max_splits times).
 // tests/test_hydro_database.cpp checks the interpolant against fresh solves between the nodes.
@@ -72,8 +71,6 @@ struct HeaveSample {
   std::complex<double> x3 = 0;  // N/m (0 without excitation)
 };
 
-/// One interpolation panel: samples at the Chebyshev extreme points of [lo, hi] in omega order lo..hi
-/// (node j at omega = (lo + hi)/2 - (hi - lo)/2 cos(pi j / (n - 1)), n = nodes.size()).
 /// The propagation phase of the excitation: for K r >> 1 the Haskind X of a surface-piercing column turns
 /// like exp(-i K r) (MacCamy-Fuchs: X ~ 1 / H1'(K r3)), many turns per octave at short waves, which a
 /// Chebyshev set of 33 points does not resolve. The panels interpolate X exp(i K(omega) r) instead (smooth;
@@ -86,6 +83,8 @@ struct ExcitationPhase {
   std::complex<double> factor(double omega) const;  // exp(i K(omega) radius), K of (36a)
 };
 
+/// One interpolation panel: samples at the Chebyshev extreme points of [lo, hi] in omega order lo..hi
+/// (node j at omega = (lo + hi)/2 - (hi - lo)/2 cos(pi j / (n - 1)), n = nodes.size()).
 struct HydroPanel {
   double lo = 0, hi = 0;
   std::vector<HydroSample> nodes;
