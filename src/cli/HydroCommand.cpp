@@ -1,6 +1,6 @@
 // `monotower hydro MODEL --omega-from A --omega-to B --count N -o FILE.h5`: the frequency-domain added mass
 // A(omega) and radiation damping B(omega) over the basis (the input of the time-domain stage), with the
-// limits A(0), A(infinity) and the heave coefficients.
+// limits A(0), A(infinity), the heave coefficients and (sea water, Trefftz level) the Haskind excitation X.
 #include <fmt/core.h>
 
 #include <iostream>
@@ -33,8 +33,18 @@ int run_hydro(const HydroArgs& a) {
   std::vector<double> omega;
   std::vector<Eigen::MatrixXd> added, damping;
   std::vector<double> a33, b33;
+  const auto n = static_cast<Eigen::Index>(grid.size());
+  // The Haskind X of the same solves (sea water, Trefftz level), as rao writes it.
+  Eigen::MatrixXd x_re(db.has_excitation() ? n : 0, db.limits().q), x_im(x_re.rows(), x_re.cols()),
+      x3(x_re.rows(), 2);
   for (double w : grid) {
     const HydroSample s = db.sample(w);
+    if (db.has_excitation()) {
+      const auto k = static_cast<Eigen::Index>(omega.size());
+      x_re.row(k) = s.X.real().transpose();
+      x_im.row(k) = s.X.imag().transpose();
+      x3.row(k) << s.x3.real(), s.x3.imag();
+    }
     omega.push_back(w);
     added.push_back(s.A);
     damping.push_back(s.B);
@@ -53,6 +63,12 @@ int run_hydro(const HydroArgs& a) {
   f.write("/added_mass_infinity", db.added_mass_infinity(), "kg", "A(infinity), psi = 0 on the free surface");
   f.write("/heave/added_mass", a33, "kg", "A33(omega), eq. (41)");
   f.write("/heave/damping", b33, "kg/s", "B33(omega)");
+  if (db.has_excitation()) {
+    f.write("/excitation/horizontal_real", x_re, "N/m",
+            "Re X_k(omega), count x Q (Haskind relation, generalised: basis weights in m)");
+    f.write("/excitation/horizontal_imag", x_im, "N/m", "Im X_k(omega)");
+    f.write("/excitation/heave", x3, "N/m", "X_3(omega): real, imaginary (0 on rigid soil)");
+  }
   write_hydro_database(f, db);
   f.commit();
   store_hydro(hydro);

@@ -7,6 +7,7 @@ repo). Every run uses a private MONOTOWER_CACHE in a temporary folder (never the
   byte for byte, as the cold run, and so does `--no-cache` (which solves afresh and writes no entry);
 - the cache entry holds the excitation: /database/excitation_real|imag and /database/heave_excitation,
   with units, and X there equals the rao file's /excitation at the same frequencies (one owner);
+- `hydro` on the same grid writes /excitation/... equal to rao's (both the database's exact samples);
 - `rao --hydro FILE` with FILE a database of the old format ("monotower hydro database 2", no X): exit 2,
   one line naming the file and the format; the same file as the cache entry: recomputed with a one-line
   notice, the same CSV;
@@ -87,6 +88,15 @@ def main():
                         np.array_equal(xi, r["/excitation/horizontal_imag"][:]) and
                         np.array_equal(d["heave_excitation"][:][rows], r["/excitation/heave"][:]))
                 check(same, "the rao file's X is the database's X, bit for bit")
+
+        hy = os.path.join(tmp, "hydro.h5")
+        h = run("hydro", model, "--omega-from", "0.3", "--omega-to", "2.5", "--count", "12", "-o", hy)
+        check(h.returncode == 0, "hydro on the rao grid exits 0")
+        if h.returncode == 0:
+            with h5py.File(hy, "r") as f, h5py.File(h5, "r") as r:
+                names = ["/excitation/horizontal_real", "/excitation/horizontal_imag", "/excitation/heave"]
+                check(all(n in f and f[n].attrs["units"] == "N/m" and np.array_equal(f[n][:], r[n][:])
+                          for n in names), "hydro writes the same X as rao (the database's), with units")
 
         old = os.path.join(tmp, "old.h5")
         shutil.copy(entry, old)
