@@ -1,9 +1,9 @@
 // `monotower rao MODEL --omega-from A --omega-to B --count N [-o FILE.h5|.csv] [--soil-dashpots]
-// [--sea-state SPEC [--duration D]] [--hydro FILE.h5] [--no-cache]`: transfer functions per metre of wave amplitude
-// (response/FrequencyResponse.hpp): tip displacement and acceleration, base shear and overturning moment
-// (soil reactions, with their global-equilibrium check), inner free-surface elevation at the shaft wall,
-// heave, and the excitation X(omega); with a sea state, the response spectra and their short-term
-// statistics (response/ResponseStatistics.hpp).
+// [--sea-state SPEC [--duration D]] [--hydro FILE.h5] [--no-cache]`: transfer functions per metre of wave
+// amplitude (response/FrequencyResponse.hpp): tip displacement and acceleration, base shear and
+// overturning moment (soil reactions, with their global-equilibrium check), inner free-surface elevation at
+// the shaft wall, heave, and the excitation X(omega); with a sea state, the response spectra and their
+// short-term statistics (response/ResponseStatistics.hpp). A, B, X come from the model's hydro database.
 #include <fmt/core.h>
 
 #include <cmath>
