@@ -190,6 +190,17 @@ TEST_CASE("Per-mode loads (eigen --height): equilibrium at the base equals the s
     CHECK(std::abs(m.section_moment(k, 0) - m.overturning_moment(k)) <
           1e-6 * std::abs(m.overturning_moment(k)));
   }
+  // Coupled modes of (58): K b = sigma^2 (M_B b + D^T beta), so the rows carry sigma^2 D[., T] . beta too
+  // (Draugen's first six coupled modes: mixed, sloshing and structural ones). Measured <= 4.2e-13.
+  const std::vector<Mode> coupled = an->coupled_modes(6);
+  REQUIRE(coupled[0].sloshing.size() > 0);
+  const ModeLoads mc = mode_loads(*an, coupled, {0.0, 100.0});
+  for (int k = 0; k < 6; ++k) {
+    INFO("coupled mode " << k + 1 << " (" << coupled[static_cast<std::size_t>(k)].kind << ")");
+    CHECK(std::abs(mc.section_shear(k, 0) - mc.base_shear(k)) < 1e-6 * std::abs(mc.base_shear(k)));
+    CHECK(std::abs(mc.section_moment(k, 0) - mc.overturning_moment(k)) <
+          1e-6 * std::abs(mc.overturning_moment(k)));
+  }
   // the eigen command writes them with units; bad heights are refused before any work (exit 2, one line)
   const auto dir = cli_run::work_dir("eigen_mode_loads");
   const auto model = dir / "draugen.toml";
@@ -204,6 +215,7 @@ TEST_CASE("Per-mode loads (eigen --height): equilibrium at the base equals the s
     const Hdf5Reader f(out.string());
     CHECK(f.units("/loads/modes/base_shear") == "N/m");
     CHECK(f.units("/loads/modes/section_moment") == "N m/m");
+    CHECK(f.units("/loads/modes/coupled/section_shear") == "N/m");
     const Eigen::MatrixXd sm = f.read_matrix("/loads/modes/section_moment");
     REQUIRE(sm.rows() == 2);
     REQUIRE(sm.cols() == 1);

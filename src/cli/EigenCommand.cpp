@@ -17,27 +17,25 @@
 namespace monotower {
 namespace {
 
-// /loads/modes: the loads of each structural mode (rows) as response/ModeLoads computed them.
-void write_mode_loads(Hdf5File& f, const ModeLoads& m) {
-  const std::string per = " per metre of max |W| of the structural mode (rows; the eigen table's scaling)";
+// /loads/modes (structural modes of (57)) and /loads/modes/coupled (coupled modes of (58)): the loads of each
+// mode (rows) as response/ModeLoads computed them.
+void write_mode_loads(Hdf5File& f, const ModeLoads& m, const std::string& group, const std::string& kind) {
+  const std::string per = " per metre of max |W| of the " + kind + " (rows; the eigen table's scaling)";
+  const std::string with = kind == "coupled mode" ? "A(sigma), A_int, D beta; no B, as (58)"
+                                                  : "A(sigma), A_int; no B, no sloshing, as (57)";
+  auto column = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
   if (m.base_loads) {
-    f.write("/loads/modes/base_shear",
-            std::vector<double>(m.base_shear.data(), m.base_shear.data() + m.base_shear.size()), "N/m",
-            "soil reaction k2 W(0)" + per);
-    f.write("/loads/modes/overturning_moment",
-            std::vector<double>(m.overturning_moment.data(),
-                                m.overturning_moment.data() + m.overturning_moment.size()),
-            "N m/m", "soil reaction k4 W'(0), about the seabed point O," + per);
+    f.write(group + "/base_shear", column(m.base_shear), "N/m", "soil reaction k2 W(0)" + per);
+    f.write(group + "/overturning_moment", column(m.overturning_moment), "N m/m",
+            "soil reaction k4 W'(0), about the seabed point O," + per);
   }
   if (m.heights.empty()) return;
-  f.write("/loads/modes/heights", m.heights, "m", "section heights z of the columns");
-  f.write("/loads/modes/section_shear", m.section_shear, "N/m",
-          "shear by equilibrium of the part above z at omega = sigma (A(sigma), A_int; no B, no sloshing, "
-          "as (57))," +
-              per);
-  f.write("/loads/modes/section_moment", m.section_moment, "N m/m",
+  f.write(group + "/heights", m.heights, "m", "section heights z of the columns");
+  f.write(group + "/section_shear", m.section_shear, "N/m",
+          "shear by equilibrium of the part above z at omega = sigma (" + with + ")," + per);
+  f.write(group + "/section_moment", m.section_moment, "N m/m",
           "bending moment by equilibrium of the part above z, about the section point," + per);
-  f.write("/loads/modes/bending_moment", m.bending_moment, "N m/m", "structural E I W''(z)," + per);
+  f.write(group + "/bending_moment", m.bending_moment, "N m/m", "structural E I W''(z)," + per);
 }
 
 struct EigenArgs {
@@ -72,7 +70,11 @@ int run_eigen(const EigenArgs& a) {
   }
   if (!a.output.empty()) {
     const ModeLoads loads = mode_loads(an, report.structural, a.heights);
-    write_eigen_hdf5(a.output, an, report, [&](Hdf5File& f) { write_mode_loads(f, loads); });
+    const ModeLoads coupled = mode_loads(an, report.coupled, a.heights);
+    write_eigen_hdf5(a.output, an, report, [&](Hdf5File& f) {
+      write_mode_loads(f, loads, "/loads/modes", "structural mode");
+      if (!report.coupled.empty()) write_mode_loads(f, coupled, "/loads/modes/coupled", "coupled mode");
+    });
   }
   return 0;
 }

@@ -50,6 +50,7 @@ ModeLoads mode_loads(const EigenAnalysis& an, const std::vector<Mode>& modes,
   for (int k = 0; k < nm; ++k) {
     const Mode& md = modes[static_cast<std::size_t>(k)];
     const Eigen::VectorXcd b = md.weights.cast<cd>();
+    const Eigen::VectorXcd beta = md.sloshing.cast<cd>();  // empty for (57), the sloshing part of (58)
     const double sigma = md.omega;
     if (out.base_loads) {
       const BaseReaction r = base_reaction(basis, an.structure().soil, Eigen::Vector3d::Zero(), b, sigma);
@@ -73,7 +74,9 @@ ModeLoads mode_loads(const EigenAnalysis& an, const std::vector<Mode>& modes,
           w.shear_impedance += rows.shear_impedance.row(i).real().cast<cd>();
           w.moment_impedance += rows.moment_impedance.row(i).real().cast<cd>();
         }
-        load = wet_section_load_above(an.geometry(), basis, b, Eigen::VectorXcd(), sigma, z, w);
+        w.shear_coupling = hydro->shear_coupling().row(i);
+        w.moment_coupling = hydro->moment_coupling().row(i);
+        load = wet_section_load_above(an.geometry(), basis, b, beta, sigma, z, w);
       }
       out.section_shear(k, h) = load.shear.real();
       out.section_moment(k, h) = load.moment.real();

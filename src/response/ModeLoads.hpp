@@ -1,8 +1,9 @@
 #pragma once
-// Response stage: the section loads of each structural eigenmode (issue 11 item 3, "also from eigen -o for
-// each mode"). A mode b of (57) at sigma satisfies (K - sigma^2 M_B(sigma)) b = 0 (undamped, sloshing
-// neglected as in (57): frozen lid, A(sigma) without B), so the loads it carries are the inertia loads of
-// that motion, per unit modal amplitude:
+// Response stage: the section loads of each eigenmode (issue 11 item 3, "also from eigen -o for each mode").
+// A mode b of (57) at sigma satisfies (K - sigma^2 M_B(sigma)) b = 0 (undamped, sloshing neglected as in
+// (57): frozen lid, A(sigma) without B); a coupled mode (b, beta) of (58) satisfies
+// K b = sigma^2 (M_B(sigma) b + D^T beta). The loads it carries are the inertia loads of that motion (with
+// sigma^2 D[., T] . beta for a coupled mode), per unit modal amplitude:
 //   base: the soil reactions V_0 = k2 W(0), M_0 = k4 W'(0) (elastic soil);
 //   section z: equilibrium of the part above z (loads/SectionLoads.hpp) at omega = sigma with the
 //   hydrodynamic rows of the section test fields (hydro/SectionHydro.hpp: A(sigma) and A_int, no
