@@ -78,8 +78,8 @@ struct Sample {
   double t = 0.0;
   Eigen::VectorXd q, qd, qdd;  // (the radiation states are not kept: nothing reads them, and at 20 Hz over
                                // 3 h they were a third of a run's memory)
-  Eigen::VectorXd f_rad;  ///< generalised radiation force P^T f_r (n)
-  Eigen::VectorXd f_ext;  ///< F u(t) (n)
+  Eigen::VectorXd f_rad;       ///< generalised radiation force P^T f_r (n)
+  Eigen::VectorXd f_ext;       ///< F u(t) (n)
 };
 using SampleCallback = std::function<void(const Sample&)>;
 
