@@ -413,6 +413,23 @@ TEST_CASE("state-space fit of the full 2x2 kernel: order, poles, stability, pass
     hi = std::max(hi, se.eigenvalues().cwiseAbs().maxCoeff());
   }
   CHECK(lo >= -1e-6 * hi);
+  // transfer(): the block-by-block solve of the real modal form equals the dense C (iwI - A)^-1 B, and a
+  // similar realisation that is not block diagonal (the dense fall-back) gives the same H(iw).
+  RadiationStateSpace similar = ss;
+  const MatrixXd T = MatrixXd::Identity(ss.order, ss.order) + 0.3 * MatrixXd::Ones(ss.order, ss.order);
+  similar.A = T * ss.A * T.inverse();
+  similar.B = T * ss.B;
+  similar.C = ss.C * T.inverse();
+  for (double w : {0.0, 0.7, 3.0}) {
+    const Eigen::MatrixXcd dense =
+        ss.C.cast<std::complex<double>>() *
+        (std::complex<double>(0.0, w) * Eigen::MatrixXcd::Identity(ss.order, ss.order) -
+         ss.A.cast<std::complex<double>>())
+            .inverse() *
+        ss.B.cast<std::complex<double>>();
+    CHECK((ss.transfer(w) - dense).norm() < 1e-12 * dense.norm());
+    CHECK((similar.transfer(w) - dense).norm() < 1e-10 * dense.norm());
+  }
   // the impulse response and transfer matrix of the fit against the analytic ones
   CHECK((ss.impulse(1.3) - K_exact(1.3)).cwiseAbs().maxCoeff() < 1e-3);
   CHECK((ss.transfer(1.1).real() - B_exact(1.1)).cwiseAbs().maxCoeff() < 1e-2 * B_exact(1.0).norm());

@@ -3,18 +3,45 @@
 #include <H5Cpp.h>
 #ifdef __GLIBC__
 #include <malloc.h>
+#include <unistd.h>
 #endif
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <string>
 
 #include "cli/Commands.hpp"
 #include "core/Errors.hpp"
 #include "output/TemporaryFiles.hpp"
 
+namespace {
+#ifdef __GLIBC__
+/// Long time-domain runs touch hundreds of MB of fresh samples and histories (a 3-h, 20-Hz run: ~450 MB);
+/// with 4-KB pages the page faults and TLB misses were half of such a run (README "Waves", speed). glibc
+/// backs malloc with transparent huge pages only when the tunable glibc.malloc.hugetlb=1 is in the
+/// environment at start-up, so `simulate` and `campaign` restart themselves once with it (a few tens of ms;
+/// MONOTOWER_HUGE_PAGES=0 turns this off; a failed exec just continues with normal pages).
+void restart_with_huge_pages(int argc, char** argv) {
+  if (argc < 2 || (std::strcmp(argv[1], "simulate") != 0 && std::strcmp(argv[1], "campaign") != 0)) return;
+  const char* off = std::getenv("MONOTOWER_HUGE_PAGES");
+  if (off && std::strcmp(off, "0") == 0) return;
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  std::string t = tunables ? tunables : "";
+  if (t.find("glibc.malloc.hugetlb") != std::string::npos) return;  // set already (or by our restart)
+  t = t.empty() ? "glibc.malloc.hugetlb=1" : t + ":glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", t.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  // Only reached if exec failed: carry on in this process (the tunable is ignored after start-up).
+}
+#endif
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace monotower;
 #ifdef __GLIBC__
+  restart_with_huge_pages(argc, argv);
   // The Trefftz solves allocate and free matrices of 0.1-10 MB at every omega; glibc would map and unmap
   // each of them (page faults: 40 % of an eigen run, tools/bench_eigen.sh). Keep freed memory instead.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);

@@ -159,10 +159,40 @@ DampingEigenvalues damping_eigenvalues(const RadiationStateSpace& ss, const std:
 }
 
 Eigen::MatrixXcd RadiationStateSpace::transfer(double omega) const {
-  Eigen::MatrixXcd R = -A.cast<std::complex<double>>();
-  R.diagonal().array() += std::complex<double>(0.0, omega);
-  const Eigen::MatrixXcd X = R.partialPivLu().solve(B.cast<std::complex<double>>());
-  return C.cast<std::complex<double>>() * X;
+  using cd = std::complex<double>;
+  const Eigen::Index n = A.rows();
+  // The real modal form (1x1 and 2x2 diagonal blocks) is solved block by block: O(n m) per frequency
+  // instead of a dense LU, which matters for the thousands of component frequencies of an irregular sea.
+  std::vector<Eigen::Index> start;
+  bool blocks = true;
+  for (Eigen::Index i = 0; i < n && blocks;) {
+    const Eigen::Index w = i + 1 < n && A(i + 1, i) != 0.0 ? 2 : 1;
+    start.push_back(i);
+    for (Eigen::Index r = 0; r < n && blocks; ++r)
+      for (Eigen::Index c = i; c < i + w; ++c)
+        if ((r < i || r >= i + w) && A(r, c) != 0.0) blocks = false;
+    i += w;
+  }
+  if (!blocks) {
+    Eigen::MatrixXcd R = -A.cast<cd>();
+    R.diagonal().array() += cd(0.0, omega);
+    return C.cast<cd>() * R.partialPivLu().solve(B.cast<cd>());
+  }
+  Eigen::MatrixXcd X(n, B.cols());
+  const cd iw(0.0, omega);
+  for (std::size_t b = 0; b < start.size(); ++b) {
+    const Eigen::Index i = start[b], w = (b + 1 < start.size() ? start[b + 1] : n) - i;
+    if (w == 1) {
+      X.row(i) = B.row(i).cast<cd>() / (iw - A(i, i));
+      continue;
+    }
+    // [[iw - a, -b], [-c, iw - d]]^-1 by Cramer's rule (2x2).
+    const cd p = iw - A(i, i), q = -A(i, i + 1), r = -A(i + 1, i), t = iw - A(i + 1, i + 1);
+    const cd det = p * t - q * r;
+    X.row(i) = (t * B.row(i).cast<cd>() - q * B.row(i + 1).cast<cd>()) / det;
+    X.row(i + 1) = (p * B.row(i + 1).cast<cd>() - r * B.row(i).cast<cd>()) / det;
+  }
+  return C.cast<cd>() * X;
 }
 
 Eigen::MatrixXd RadiationStateSpace::impulse(double t) const { return C * modal_exp(A, t) * B; }
