@@ -23,6 +23,7 @@
 #include "statespace/SectionLoadHistory.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
+#include "statespace/WetSectionHistory.hpp"
 #include "timedomain/GlobalError.hpp"
 #include "waves/WaveExcitationTable.hpp"
 #include "waves/WaveHistory.hpp"
@@ -104,9 +105,15 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
   const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
   const BaseLoadRecord base_loads = record_base_loads(base_rows, res);
-  // [section_loads] heights (dry): equilibrium of the part above (statespace/SectionLoadHistory).
+  // [section_loads] heights: equilibrium of the part above (statespace/SectionLoadHistory), with the
+  // hydrodynamic loads above a wet height from the samples (statespace/WetSectionHistory).
   const SectionLoadRows section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
-  const SectionLoadRecord section_loads = record_section_loads(section_rows, td.system, res);
+  SectionLoadRecord section_loads = record_section_loads(section_rows, td.system, res);
+  std::vector<std::string> wet_notes;
+  add_wet_section_loads(an, sc, td, sc.waves.kind != WaveKind::None ? &wave_plan : nullptr, res,
+                        section_loads, wet_notes);
+  if (report)
+    for (const auto& n : wet_notes) std::cerr << n << "\n";
   std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) {
     write_base_loads(f, base_rows, base_loads);
     write_section_loads(f, section_rows, section_loads);

@@ -223,23 +223,30 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
     throw InputError(path, "damping.soil_model", r.show_key("damping.soil_model"),
                      "needs damping.soil_dashpots = true (it chooses how the foundation is damped)");
 
-  // [section_loads] heights: equilibrium of the part above each height (statespace/SectionLoadHistory),
-  // dry heights only in the time domain (README "Section loads in the time domain").
+  // [section_loads] heights: equilibrium of the part above each height (statespace/SectionLoadHistory);
+  // at a wet height (below the sea surface or the contained liquid) with the hydrodynamic loads on the part
+  // above (statespace/WetSectionHistory, README "Section loads along the shaft in the time domain").
   if (r.has("section_loads.heights")) {
     const std::string key = "section_loads.heights";
     s.section_heights = r.number_array(key);
     const Model& m = s.model;
-    const double dry = m.lowest_dry_height();
     if (s.section_heights.size() > kMaxSectionHeights)
       throw InputError(path, key, std::to_string(s.section_heights.size()) + " heights",
                        "at most " + std::to_string(kMaxSectionHeights) + " heights");
-    for (double z : s.section_heights)
-      if (z < dry || z > m.tower.length)
+    for (double z : s.section_heights) {
+      if (!(z >= 0.0 && z <= m.tower.length))
+        throw InputError(
+            path, key, number_text(z),
+            "each height must lie on the tower, 0 <= z <= length = " + number_text(m.tower.length) + " m");
+      // The wave force on a wet part comes from the Haskind X of its test fields (Trefftz): with the
+      // strip excitation driving the run it would not be the force the run felt.
+      if (m.has_sea() && z < m.environment.sea_depth && s.waves.kind != WaveKind::None &&
+          s.waves.excitation != WaveExcitationKind::Trefftz)
         throw InputError(path, key, number_text(z),
-                         "each height must lie on the dry part of the tower, " + number_text(dry) +
-                             " <= z <= length = " + number_text(m.tower.length) +
-                             " m (a time-domain run has no hydrodynamic loads of a wet section; `rao "
-                             "--height` gives them in the frequency domain)");
+                         "a height below the sea surface (" + number_text(m.environment.sea_depth) +
+                             " m) in a wave run needs waves.excitation = \"trefftz\" (the test fields' wave "
+                             "force is the Trefftz Haskind X)");
+    }
   }
   s.output_file = r.string_or("output.file", "output/" + s.name + ".h5");
   s.csv = r.boolean_or("output.csv", false);

@@ -17,13 +17,19 @@ SectionLoadRows section_load_rows(const TimeDomainModel& td, const TowerGeometry
   const double L = geometry.model().tower.length;
   Eigen::MatrixXd inertia_v(H, Q), inertia_m(H, Q), static_m(H, Q);
   Eigen::VectorXcd e = Eigen::VectorXcd::Zero(Q);
+  // wet_section_load_above with zero hydrodynamic rows: the structural and gravity part at any 0 <= z <= L
+  // (the hydrodynamic part of a wet section is added by statespace/WetSectionHistory).
+  WetSectionRows dry;
+  dry.shear_impedance = dry.moment_impedance = Eigen::RowVectorXcd::Zero(Q);
+  const Eigen::VectorXcd no_sloshing;
   for (Eigen::Index i = 0; i < H; ++i) {
     const double z = heights[static_cast<std::size_t>(i)];
     for (Eigen::Index k = 0; k < Q; ++k) {
       e.setZero();
       e[k] = 1.0;
-      const SectionLoad at0 = section_load_above(geometry, basis, e, 0.0, z);  // -G[T_M, xi_k]
-      const SectionLoad at1 = section_load_above(geometry, basis, e, 1.0, z);  // + M[T, xi_k]
+      const SectionLoad at0 =
+          wet_section_load_above(geometry, basis, e, no_sloshing, 0.0, z, dry);  // -G[T_M]
+      const SectionLoad at1 = wet_section_load_above(geometry, basis, e, no_sloshing, 1.0, z, dry);  // + M[T]
       inertia_v(i, k) = at1.shear.real();
       inertia_m(i, k) = (at1.moment - at0.moment).real();
       static_m(i, k) = at0.moment.real();

@@ -8,8 +8,8 @@
 // with w = xi . S q of the integrated DOFs, q'' the run's accelerations and F_k the horizontal point loads
 // (pulses) of the scenario. The rows M[T, xi_k], G[T, xi_k] are read off section_load_above with unit
 // weights at omega = 1 and omega = 0 (the loads are linear in the weights and of that form in omega).
-// Dry sections only (z >= Model::lowest_dry_height): the scenario refuses wet heights, whose hydrodynamic
-// loads need test-field radiation kernels that the time domain does not have.
+// These rows hold the structural, gravity and point loads at any 0 <= z <= L; at a wet section
+// (z < Model::lowest_dry_height) statespace/WetSectionHistory adds the hydrodynamic loads on the part above.
 #include <Eigen/Dense>
 #include <vector>
 

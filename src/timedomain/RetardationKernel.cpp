@@ -43,14 +43,15 @@ RetardationKernel RetardationKernel::from_damping(const std::vector<double>& ome
         nw, B.size()));
   if (!(omega[0] >= 0.0))
     throw InputError(fmt::format("retardation kernel: omega[0] = {} rad/s; must be >= 0", omega[0]));
-  const Eigen::Index m = B[0].rows();
+  // Rectangular m x n allowed (the test-field rows of the section loads, 2H x Q); the run's own is square.
+  const Eigen::Index m = B[0].rows(), n = B[0].cols();
   for (std::size_t i = 0; i < nw; ++i) {
     if (i > 0 && !(omega[i] > omega[i - 1]))
       throw InputError(fmt::format("retardation kernel: omega[{}] = {} <= omega[{}] = {}; must be ascending",
                                    i, omega[i], i - 1, omega[i - 1]));
-    if (B[i].rows() != m || B[i].cols() != m || m == 0)
-      throw InputError(fmt::format("retardation kernel: B[{}] is {}x{}; all must be {}x{} (square, nonempty)",
-                                   i, B[i].rows(), B[i].cols(), m, m));
+    if (B[i].rows() != m || B[i].cols() != n || m == 0 || n == 0)
+      throw InputError(fmt::format("retardation kernel: B[{}] is {}x{}; all must be {}x{} (nonempty)", i,
+                                   B[i].rows(), B[i].cols(), m, n));
     if (!all_finite(B[i]) || !std::isfinite(omega[i]))
       throw InputError(fmt::format("retardation kernel: B[{}] or omega[{}] is not finite", i, i));
   }
@@ -60,9 +61,10 @@ RetardationKernel RetardationKernel::from_damping(const std::vector<double>& ome
 
   RetardationKernel k;
   k.m_ = m;
+  k.n_ = n;
   k.dt_ = options.dt;
   const long nt = std::lround(options.t_trunc / options.dt);
-  const Eigen::Index mm = m * m;
+  const Eigen::Index mm = m * n;
 
   // Flattened damping (nw x m^2) and, for the telescoped form, slope jumps D_j = s_{j-1} - s_j.
   Eigen::MatrixXd Bf(static_cast<Eigen::Index>(nw), mm);
@@ -102,7 +104,7 @@ RetardationKernel RetardationKernel::from_damping(const std::vector<double>& ome
       }
     }
     acc *= 2.0 / kPi;
-    k.samples_.emplace_back(Eigen::Map<const Eigen::MatrixXd>(acc.data(), m, m));
+    k.samples_.emplace_back(Eigen::Map<const Eigen::MatrixXd>(acc.data(), m, n));
   }
   k.report_.r_omega = Bf.row(nw - 1).norm() / std::max(bmax, std::numeric_limits<double>::min());
   // Share of the damping above the Nyquist frequency of the samples (trapezoid on |B|).
@@ -137,6 +139,7 @@ RetardationKernel RetardationKernel::from_samples(double dt, std::vector<Eigen::
                                    i, samples[i].rows(), samples[i].cols(), m, m));
   RetardationKernel k;
   k.m_ = m;
+  k.n_ = m;
   k.dt_ = dt;
   k.samples_ = std::move(samples);
   k.report_.r_omega = -1.0;
@@ -146,7 +149,7 @@ RetardationKernel RetardationKernel::from_samples(double dt, std::vector<Eigen::
 }
 
 void RetardationKernel::finish(const KernelOptions& options) {
-  const Eigen::Index mm = m_ * m_;
+  const Eigen::Index mm = m_ * n_;
   flat_.resize(samples_.size() * static_cast<std::size_t>(mm));
   double kmax = 0.0;
   for (std::size_t i = 0; i < samples_.size(); ++i) {
@@ -209,7 +212,7 @@ bool stencil(double x, long n, long& first, double wts[4], int& count) {
 
 Eigen::MatrixXd RetardationKernel::at(double t) const {
   if (!(t >= 0.0)) throw InputError(fmt::format("retardation kernel: K_r(t) asked at t = {} s < 0", t));
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(m_, m_);
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(m_, n_);
   long first = 0;
   double wts[4];
   int count = 0;
@@ -223,11 +226,11 @@ void RetardationKernel::accumulate(double t, const double* v, double weight, dou
   double wts[4];
   int count = 0;
   if (!(t >= 0.0) || !stencil(t / dt_, static_cast<long>(samples_.size()) - 1, first, wts, count)) return;
-  const long m = m_;
+  const long m = m_, n = n_;
   for (int l = 0; l < count; ++l) {
-    const double* Kl = flat_.data() + (first + l) * m * m;
+    const double* Kl = flat_.data() + (first + l) * m * n;
     const double wl = weight * wts[l];
-    for (long c = 0; c < m; ++c) {
+    for (long c = 0; c < n; ++c) {
       const double vc = wl * v[c];
       const double* col = Kl + c * m;
       for (long r = 0; r < m; ++r) out[r] += col[r] * vc;
@@ -238,7 +241,7 @@ void RetardationKernel::accumulate(double t, const double* v, double weight, dou
 Eigen::MatrixXd RetardationKernel::added_mass(double omega) const {
   if (!(omega >= 0.0))
     throw InputError(fmt::format("retardation kernel: added_mass at omega = {} < 0", omega));
-  Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(m_, m_);
+  Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(m_, n_);
   const double h = dt_;
   if (omega == 0.0) {  // limit: -int t K(t) dt with K linear per panel: h [Km c + dK h / 12]
     for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
@@ -258,7 +261,7 @@ Eigen::MatrixXd RetardationKernel::added_mass(double omega) const {
 }
 
 Eigen::MatrixXd RetardationKernel::damping(double omega) const {
-  Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(m_, m_);
+  Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(m_, n_);
   const double h = dt_;
   const double th = 0.5 * h * omega, sc = sinc(th), g = filon_g(th);
   // Panel: int K cos(w t) = h [Km cos(c w) sinc(th) - (dK/2) sin(c w) g(th)]

@@ -4,7 +4,8 @@
 // transforms back to the frequency domain.
 //
 // Takes:  a frequency grid w_i [rad/s] (ascending, w_0 >= 0) and the radiation damping matrices
-//         B(w_i) (m x m, SI units of the modal coordinates), or kernel samples directly.
+//         B(w_i) (m x m, SI units of the modal coordinates; from_damping also takes rectangular m x n
+//         rows, e.g. the test fields of a section against the basis), or kernel samples directly.
 // Gives:  K_r(t) = (2/pi) int_0^{w_max} B(w) cos(w t) dw on t_k = k dt, k = 0..N, t_N = t_trunc
 //         (m x m), interpolated in t by local cubic Lagrange polynomials and zero beyond t_trunc;
 //         the truncation ratios r_w = |B(w_max)|_F / max_w |B(w)|_F and
@@ -55,7 +56,8 @@ class RetardationKernel {
   static RetardationKernel from_samples(double dt, std::vector<Eigen::MatrixXd> samples,
                                         const KernelOptions& options = {});
 
-  Eigen::Index dim() const { return m_; }  ///< m
+  Eigen::Index dim() const { return m_; }   ///< m (rows)
+  Eigen::Index cols() const { return n_; }  ///< n (= m unless built from rectangular damping rows)
   double dt() const { return dt_; }
   double t_trunc() const { return dt_ * static_cast<double>(samples_.size() - 1); }
   const std::vector<Eigen::MatrixXd>& samples() const { return samples_; }
@@ -64,7 +66,7 @@ class RetardationKernel {
 
   /// K_r(t) by cubic interpolation of the samples; 0 for t > t_trunc (t < 0 is an error).
   Eigen::MatrixXd at(double t) const;
-  /// out[0..m) += weight * K_r(t) * v[0..m), without allocation (the convolution's inner loop).
+  /// out[0..m) += weight * K_r(t) * v[0..n), without allocation (the convolution's inner loop).
   void accumulate(double t, const double* v, double weight, double* out) const;
 
   /// A(w) - A(inf) from the kernel (Kramers-Kronig); w = 0 gives -int t K_r(t) dt.
@@ -75,7 +77,7 @@ class RetardationKernel {
  private:
   RetardationKernel() = default;
   void finish(const KernelOptions& options);
-  Eigen::Index m_ = 0;
+  Eigen::Index m_ = 0, n_ = 0;
   double dt_ = 0.0;
   std::vector<Eigen::MatrixXd> samples_;
   std::vector<double> flat_;  // samples, each m*m column-major, contiguous
