@@ -4,7 +4,8 @@
 // force and moment balance of the whole tower; so the shear and moment at z = 0 by equilibrium of the part
 // above (inertia, gravity, the pulse) must equal the soil reactions k2 W(0), k4 W'(0) of /loads/base_shear
 // and /loads/overturning_moment at every sample (global equilibrium, the issue's 1e-6). Above a point load
-// the shear and moment lose exactly its force and arm. Wet heights are refused (exit 2, one line).
+// the shear and moment lose exactly its force and arm. Heights off the tower are refused (exit 2, one line);
+// wet heights are tested in test_wet_section_loads.
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -74,9 +75,10 @@ TEST_CASE("Section loads in the time domain: at the base they equal the soil rea
   CHECK(jump_m < 1e-6);  // M(z - dz) = M(z) + V dz: the moment is continuous
 }
 
-TEST_CASE("Section loads in the time domain: wet heights and bad lists are refused", "[loads][cli]") {
+TEST_CASE("Section loads in the time domain: heights off the tower and bad lists are refused",
+          "[loads][cli]") {
   for (const std::string& h :
-       {std::string("[100.0]"), std::string("[300.0]"), std::string("[-1.0]"), std::string("[\"a\"]")}) {
+       {std::string("[300.0]"), std::string("[-1.0]"), std::string("[nan]"), std::string("[\"a\"]")}) {
     const fs::path p = write_scenario("wet-draugen", h, false);
     INFO(h);
     cli_run::check_bad_input("simulate", p, {"section_loads.heights"});
