@@ -61,7 +61,7 @@ TEST_CASE("Wet section loads in a regular wave equal rao --height; at z = 0 the 
   // structural damping (rao has none), modes to 0.05 s (15 retained), state-space radiation, 300 s: the
   // steady state fitted over the whole periods of the last third, y = A cos wt + B sin wt + C, must equal
   // a * H(omega) of `rao --height` within the tolerance of the base-load test in test_waves (0.5 %, 1 deg).
-  // Measured (2026-12-18): |ratio - 1| <= 2.8e-4 and <= 0.004 deg at z = 0, 100, 200 m (the same with
+  // Measured (2026-12-18): |ratio - 1| <= 9e-5 and <= 0.004 deg at z = 0, 100, 200 m (2.7e-4 with
   // radiation = "convolution").
   const double period = 10.0, a = 2.5, w = 2 * kPi / period;
   const fs::path p = regular_wave("regular");
@@ -127,7 +127,7 @@ TEST_CASE("Wet section loads in a regular wave equal rao --height; at z = 0 the 
   // z = 0 on elastic soil: T_V = xi_1, T_M = L xi_2, so the section loads are the rows xi_1, xi_2 of the
   // equations of motion with the exact kernel, and the soil reactions k2 W(0), k4 W'(0) balance them
   // exactly only when those rows are integrated: with 15 of 31 modes retained the run satisfies the
-  // projected rows only. Measured: max_t |V(0) - base shear| = 1.27e-3 of the peak base shear and 1.23e-3
+  // projected rows only. Measured: max_t |V(0) - base shear| = 1.16e-3 of the peak base shear and 1.33e-3
   // for the moment, the same with radiation = "convolution" (so not the state-space fit; modal truncation).
   const std::vector<double> v0 = f.read("/loads/base_shear"), m0 = f.read("/loads/overturning_moment");
   double vmax = 0, mmax = 0, verr = 0, merr = 0;
@@ -146,4 +146,41 @@ TEST_CASE("Wet section loads in a regular wave equal rao --height; at z = 0 the 
 TEST_CASE("Wet section heights with the strip excitation are refused", "[loads][cli][input]") {
   const fs::path p = regular_wave("strip", "excitation = \"strip\"");
   cli_run::check_bad_input("simulate", p, {"section_loads.heights", "trefftz"});
+}
+
+TEST_CASE("Wet section loads at z = 0 equal the soil reactions when every mode is integrated",
+          "[loads][cli]") {
+  // Draugen with its shaft liquid and sloshing modes, radiation = "none" (no external sea water in the run
+  // or in the loads), every mode retained (31), the exact propagator, a tip release and a pulse at 150 m:
+  // the integrated DOFs satisfy all Ritz rows, whose rows xi_1 = 1 and xi_2 = z / L are the force and
+  // moment balance, so the section loads at z = 0 with the contained-liquid rows A_int[T] b'' and the
+  // sloshing coupling D[., T] e'' / kappa must equal the soil reactions to rounding (the dry test's 1e-6;
+  // measured 4e-13 of the peak, 5.6e-13 for the moment). A wrong sloshing scaling gave 2.3e-2 and 5.9e-2.
+  const fs::path dir = cli_run::work_dir("test_wet_section_loads_files");
+  const fs::path p = dir / "liquid.toml";
+  std::ofstream(p) << "name = \"liquid\"\nmodel = \"" MONOTOWER_SOURCE_DIR "/models/draugen.toml\"\n"
+                   << "[initial]\nkind = \"tip_displacement\"\nvalue = 0.05\n"
+                      "[[load]]\nkind = \"half_sine\"\nz = 150.0\nstart = 1.0\nduration = 0.5\npeak = 2.0e6\n"
+                      "[simulation]\nduration = 20.0\nsample_interval = 0.01\nintegrator = \"exact\"\n"
+                      "radiation = \"none\"\nmode_count = 1000\n"
+                      "[section_loads]\nheights = [0.0, 100.0]\n[output]\nfile = \""
+                   << (dir / "liquid.h5").string() << "\"\n";
+  const cli_run::Run sim = cli_run::run("simulate", p);
+  INFO(sim.err);
+  REQUIRE(sim.code == 0);
+  Hdf5Reader f((dir / "liquid.h5").string());
+  const Eigen::MatrixXd V = f.read_matrix("/loads/section_shear"), M = f.read_matrix("/loads/section_moment");
+  const std::vector<double> v0 = f.read("/loads/base_shear"), m0 = f.read("/loads/overturning_moment");
+  double vmax = 0, mmax = 0, verr = 0, merr = 0;
+  for (std::size_t i = 0; i < v0.size(); ++i) {
+    const Eigen::Index j = static_cast<Eigen::Index>(i);
+    vmax = std::max(vmax, std::abs(v0[i]));
+    mmax = std::max(mmax, std::abs(m0[i]));
+    verr = std::max(verr, std::abs(V(j, 0) - v0[i]));
+    merr = std::max(merr, std::abs(M(j, 0) - m0[i]));
+  }
+  INFO("shear " << verr / vmax << ", moment " << merr / mmax);
+  CHECK(vmax > 0);
+  CHECK(verr < 1e-6 * vmax);
+  CHECK(merr < 1e-6 * mmax);
 }

@@ -135,8 +135,10 @@ void add_wet_section_loads(const EigenAnalysis& an, const Scenario& sc, const Ti
     D.row(2 * h) = hydro.shear_coupling().row(h);
     D.row(2 * h + 1) = hydro.moment_coupling().row(h);
   }
+  // The run's sloshing DOFs are the wall elevations e_k = kappa_k beta_k (statespace/FrozenModes).
+  for (Eigen::Index k = 0; k < Qs; ++k) D.col(k) /= an.sloshing().kappa(static_cast<int>(k));
 
-  // The samples: b'', b', beta'' (samples x columns) on a uniform grid from t_0.
+  // The samples: b'', b', e'' (samples x columns) on a uniform grid from t_0.
   const double t0 = res.samples.front().t;
   const double h = S > 1 ? res.samples[1].t - t0 : 1.0;
   Eigen::MatrixXd bdd(S, Q), bd(S, Q), betadd(S, Qs);
