@@ -17,7 +17,7 @@ endif()
 set(MONOTOWER_SLOW_TESTS test_answers test_bad_scenarios test_campaign test_external_trefftz
     test_hermite_trefftz test_hydro_database test_import test_period_convergence test_radiation_coupling
     test_reference_hydro test_stepped_towers test_structure test_timedomain test_verify test_waves
-    test_wet_section_loads)
+    test_wet_section_history)
 set(MONOTOWER_TEST_CACHE ${CMAKE_BINARY_DIR}/test-hydro-cache)
 add_test(NAME hydro_cache_reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${MONOTOWER_TEST_CACHE})
 set_tests_properties(hydro_cache_reset PROPERTIES FIXTURES_SETUP hydro_cache LABELS quick)
