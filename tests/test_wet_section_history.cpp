@@ -55,7 +55,7 @@ fs::path regular_wave(const std::string& name, const std::string& extra_edit = "
 }
 }  // namespace
 
-TEST_CASE("Wet section loads in a regular wave equal rao --height; at z = 0 the soil reactions",
+TEST_CASE("Wet section loads in a regular wave equal rao --height and at z = 0 the soil reactions",
           "[loads][waves][cli][trefftz]") {
   // Draugen (sea and shaft liquid to 250 m: every height below 250 m is wet), T = 10 s, H = 5 m, no
   // structural damping (rao has none), modes to 0.05 s (15 retained), state-space radiation, 300 s: the
