@@ -12,6 +12,7 @@
 #include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
 #include "support/CliRun.hpp"
+#include "support/SteadyState.hpp"
 #include "waves/WaveHistory.hpp"
 #include "waves/WaveSpectrum.hpp"
 
@@ -218,16 +219,7 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer fu
   const double start = t.back() - period * std::floor(t.back() / 3 / period);
   auto fitted = [&](const std::string& dataset) {
     const auto y = f.read(dataset);
-    Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (t[i] < start) continue;
-      const Eigen::Vector3d row(std::cos(w * t[i]), std::sin(w * t[i]), 1.0);
-      n += row * row.transpose();
-      rhs += row * y[i];
-    }
-    const Eigen::Vector3d c = n.ldlt().solve(rhs);
-    return std::complex<double>(c(0) / a, c(1) / a);  // Re{z e^{-i w t}} = Re z cos + Im z sin
+    return testing::steady_amplitude(t, y, w, start, a);
   };
   // rao on a copy of the model: cli_run writes MODEL.out / MODEL.err beside its input.
   const fs::path csv = cli_run::work_dir("test_waves_files") / "rao-10s.csv";

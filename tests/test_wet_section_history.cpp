@@ -13,6 +13,7 @@
 #include "output/Hdf5File.hpp"
 #include "statespace/WetSectionHistory.hpp"
 #include "support/CliRun.hpp"
+#include "support/SteadyState.hpp"
 
 using namespace monotower;
 namespace fs = std::filesystem;
@@ -74,16 +75,7 @@ TEST_CASE("Wet section loads in a regular wave equal rao --height and at z = 0 t
   REQUIRE(V.cols() == 3);
   const double start = t.back() - period * std::floor(t.back() / 3 / period);
   auto fitted = [&](const Eigen::MatrixXd& y, Eigen::Index col) {
-    Eigen::Matrix3d n = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (t[i] < start) continue;
-      const Eigen::Vector3d row(std::cos(w * t[i]), std::sin(w * t[i]), 1.0);
-      n += row * row.transpose();
-      rhs += row * y(static_cast<Eigen::Index>(i), col);
-    }
-    const Eigen::Vector3d c = n.ldlt().solve(rhs);
-    return std::complex<double>(c(0) / a, c(1) / a);  // Re{z e^{-i w t}}
+    return testing::steady_amplitude(t, Eigen::VectorXd(y.col(col)), w, start, a);
   };
   const fs::path dir = cli_run::work_dir("test_wet_section_history_files");
   const fs::path csv = dir / "rao-10s.csv", model = dir / "draugen.toml";
@@ -130,17 +122,11 @@ TEST_CASE("Wet section loads in a regular wave equal rao --height and at z = 0 t
   // projected rows only. Measured: max_t |V(0) - base shear| = 1.16e-3 of the peak base shear and 1.33e-3
   // for the moment, the same with radiation = "convolution" (so not the state-space fit; modal truncation).
   const std::vector<double> v0 = f.read("/loads/base_shear"), m0 = f.read("/loads/overturning_moment");
-  double vmax = 0, mmax = 0, verr = 0, merr = 0;
-  for (std::size_t i = 0; i < v0.size(); ++i) {
-    const Eigen::Index j = static_cast<Eigen::Index>(i);
-    vmax = std::max(vmax, std::abs(v0[i]));
-    mmax = std::max(mmax, std::abs(m0[i]));
-    verr = std::max(verr, std::abs(V(j, 0) - v0[i]));
-    merr = std::max(merr, std::abs(M(j, 0) - m0[i]));
-  }
-  INFO("z = 0 against the soil reactions: shear " << verr / vmax << ", moment " << merr / mmax);
-  CHECK(verr < 3e-3 * vmax);
-  CHECK(merr < 3e-3 * mmax);
+  const double verr = testing::relative_mismatch(Eigen::VectorXd(V.col(0)), v0);
+  const double merr = testing::relative_mismatch(Eigen::VectorXd(M.col(0)), m0);
+  INFO("z = 0 against the soil reactions: shear " << verr << ", moment " << merr);
+  CHECK(verr < 3e-3);
+  CHECK(merr < 3e-3);
 }
 
 TEST_CASE("Wet section heights with the strip excitation are refused", "[loads][cli][input]") {
@@ -171,16 +157,10 @@ TEST_CASE("Wet section loads at z = 0 equal the soil reactions when every mode i
   Hdf5Reader f((dir / "liquid.h5").string());
   const Eigen::MatrixXd V = f.read_matrix("/loads/section_shear"), M = f.read_matrix("/loads/section_moment");
   const std::vector<double> v0 = f.read("/loads/base_shear"), m0 = f.read("/loads/overturning_moment");
-  double vmax = 0, mmax = 0, verr = 0, merr = 0;
-  for (std::size_t i = 0; i < v0.size(); ++i) {
-    const Eigen::Index j = static_cast<Eigen::Index>(i);
-    vmax = std::max(vmax, std::abs(v0[i]));
-    mmax = std::max(mmax, std::abs(m0[i]));
-    verr = std::max(verr, std::abs(V(j, 0) - v0[i]));
-    merr = std::max(merr, std::abs(M(j, 0) - m0[i]));
-  }
-  INFO("shear " << verr / vmax << ", moment " << merr / mmax);
-  CHECK(vmax > 0);
-  CHECK(verr < 1e-6 * vmax);
-  CHECK(merr < 1e-6 * mmax);
+  const double verr = testing::relative_mismatch(Eigen::VectorXd(V.col(0)), v0);
+  const double merr = testing::relative_mismatch(Eigen::VectorXd(M.col(0)), m0);
+  INFO("shear " << verr << ", moment " << merr);
+  CHECK(*std::max_element(v0.begin(), v0.end()) > 0);
+  CHECK(verr < 1e-6);
+  CHECK(merr < 1e-6);
 }
