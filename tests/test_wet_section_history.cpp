@@ -45,7 +45,8 @@ fs::path regular_wave(const std::string& name, const std::string& extra_edit = "
   text = cli_run::replaced(text, "model = \"../models/", "model = \"" MONOTOWER_SOURCE_DIR "/models/");
   text = cli_run::replaced(text, "structural_ratio = 0.01", "structural_ratio = 0.0");
   text = cli_run::replaced(text, "mode_cutoff_period = 0.2", "mode_cutoff_period = 0.05");
-  text = cli_run::replaced(text, "duration = 800.0 ", "duration = 300.0 ");
+  // 300.03 s: the last sample falls off the 0.05-s grid (t = duration), the convolution's direct-sum case.
+  text = cli_run::replaced(text, "duration = 800.0 ", "duration = 300.03 ");
   if (!extra_edit.empty()) text = cli_run::replaced(text, "excitation = \"trefftz\"", extra_edit);
   const fs::path dir = cli_run::work_dir("test_wet_section_history_files");
   text = cli_run::replaced(text, "file = \"output/draugen-regular-wave.h5\"",
@@ -59,7 +60,7 @@ fs::path regular_wave(const std::string& name, const std::string& extra_edit = "
 TEST_CASE("Wet section loads in a regular wave equal rao --height and at z = 0 the soil reactions",
           "[loads][waves][cli][trefftz]") {
   // Draugen (sea and shaft liquid to 250 m: every height below 250 m is wet), T = 10 s, H = 5 m, no
-  // structural damping (rao has none), modes to 0.05 s (15 retained), state-space radiation, 300 s: the
+  // structural damping (rao has none), modes to 0.05 s (15 retained), state-space radiation, 300.03 s: the
   // steady state fitted over the whole periods of the last third, y = A cos wt + B sin wt + C, must equal
   // a * H(omega) of `rao --height` within the tolerance of the base-load test in test_waves (0.5 %, 1 deg).
   // Measured (2026-12-18): |ratio - 1| <= 9e-5 and <= 0.004 deg at z = 0, 100, 200 m (2.7e-4 with

@@ -92,7 +92,7 @@ struct Scenario {
   Model model;
   InitialState initial;
   std::vector<Load> loads;
-  std::vector<double> section_heights;  // [section_loads] heights, m (dry: above sea and contained liquid)
+  std::vector<double> section_heights;  // [section_loads] heights, m, 0..L (wet ones: WetSectionHistory)
   WaveSettings waves;                   // [waves] (kind None when absent)
   SimulationSettings simulation;
   DampingSettings damping;

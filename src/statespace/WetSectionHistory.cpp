@@ -142,13 +142,16 @@ void add_wet_section_loads(const EigenAnalysis& an, const Scenario& sc, const Ti
   const double t0 = res.samples.front().t;
   const double h = S > 1 ? res.samples[1].t - t0 : 1.0;
   Eigen::MatrixXd bdd(S, Q), bd(S, Q), betadd(S, Qs);
+  Eigen::Index uniform = 0;  // samples 0..uniform-1 lie on t0 + j h
   for (Eigen::Index j = 0; j < S; ++j) {
     const Sample& s = res.samples[static_cast<std::size_t>(j)];
-    if (std::abs(s.t - t0 - h * static_cast<double>(j)) > 1e-6 * h)
-      throw NumericalError(
-          fmt::format("wet section loads: sample {} at t = {} s is off the uniform grid of "
-                      "step {} s the convolution needs",
-                      j, s.t, h));
+    // The last sample may sit at t = duration off the grid (timedomain sample_times): it gets a direct sum.
+    const bool on_grid = std::abs(s.t - t0 - h * static_cast<double>(j)) <= 1e-6 * h;
+    if (!on_grid && j + 1 < S)
+      throw NumericalError(fmt::format(
+          "wet section loads: sample {} at t = {} s is off the uniform grid of step {} s the convolution needs",
+          j, s.t, h));
+    if (on_grid) uniform = j + 1;
     bdd.row(j) = (td.structural_block * s.qdd).transpose();
     bd.row(j) = (td.structural_block * s.qd).transpose();
     if (Qs > 0) betadd.row(j) = (td.sloshing_block * s.qdd).transpose();
@@ -209,7 +212,19 @@ void add_wet_section_loads(const EigenAnalysis& an, const Scenario& sc, const Ti
         for (Eigen::Index c = 0; c < Q; ++c)
           k[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)][m] = Km(r, c);
     }
-    memory = convolve_rows(k, bd, h);
+    memory.topRows(uniform) = convolve_rows(k, bd.topRows(uniform), h);
+    // An off-grid last sample t_S: trapezoid over the grid and the short last panel [t_{S-2}, t_S].
+    for (Eigen::Index i = uniform; i < S; ++i) {
+      const double ti = res.samples[static_cast<std::size_t>(i)].t;
+      Eigen::VectorXd acc = Eigen::VectorXd::Zero(R);
+      for (Eigen::Index j = 0; j <= i; ++j) {
+        const double tj = res.samples[static_cast<std::size_t>(j)].t;
+        const double left = j > 0 ? tj - res.samples[static_cast<std::size_t>(j - 1)].t : 0.0;
+        const double right = j < i ? res.samples[static_cast<std::size_t>(j + 1)].t - tj : 0.0;
+        acc += 0.5 * (left + right) * (kernel.at(ti - tj) * bd.row(j).transpose());
+      }
+      memory.row(i) = acc.transpose();
+    }
     notes.push_back(fmt::format(
         "wet section loads: {} SectionHydro solves on the kernel grid (omega_max {:.4g} rad/s, {} "
         "frequencies), A_T(inf) by Kramers-Kronig at omega_1 = {:.4g} rad/s, convolution on the {:.4g}-s "
