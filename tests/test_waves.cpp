@@ -222,22 +222,7 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer fu
     return testing::steady_amplitude(t, y, w, start, a);
   };
   // rao on a copy of the model: cli_run writes MODEL.out / MODEL.err beside its input.
-  const fs::path csv = cli_run::work_dir("test_waves_files") / "rao-10s.csv";
-  const fs::path model = cli_run::work_dir("test_waves_files") / "draugen.toml";
-  fs::copy_file(fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml", model,
-                fs::copy_options::overwrite_existing);
-  const cli_run::Run rao = cli_run::run(
-      "rao", model,
-      {"--omega-from", std::to_string(w), "--omega-to", "1.0", "--count", "1", "-o", csv.string()});
-  INFO(rao.err);
-  REQUIRE(rao.code == 0);
-  std::ifstream in(csv);
-  std::string header, line;
-  std::getline(in, header);
-  std::getline(in, line);
-  std::vector<double> v;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  const std::vector<double> v = cli_run::draugen_rao_row(cli_run::work_dir("test_waves_files"), w).values;
   REQUIRE(v.size() >= 10);
   // CSV columns: tip 2-3, base shear 6-7, overturning moment 8-9 (Re, Im).
   for (const auto& [dataset, column] : std::vector<std::pair<std::string, std::size_t>>{

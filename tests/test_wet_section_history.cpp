@@ -78,38 +78,16 @@ TEST_CASE("Wet section loads in a regular wave equal rao --height and at z = 0 t
   auto fitted = [&](const Eigen::MatrixXd& y, Eigen::Index col) {
     return testing::steady_amplitude(t, Eigen::VectorXd(y.col(col)), w, start, a);
   };
-  const fs::path dir = cli_run::work_dir("test_wet_section_history_files");
-  const fs::path csv = dir / "rao-10s.csv", model = dir / "draugen.toml";
-  fs::copy_file(fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml", model,
-                fs::copy_options::overwrite_existing);
-  const cli_run::Run rao =
-      cli_run::run("rao", model,
-                   {"--omega-from", std::to_string(w), "--omega-to", "1.0", "--count", "1", "--height", "0",
-                    "--height", "100", "--height", "200", "-o", csv.string()});
-  INFO(rao.err);
-  REQUIRE(rao.code == 0);
-  std::ifstream in(csv);
-  std::string header, line;
-  std::getline(in, header);
-  std::getline(in, line);
-  std::vector<std::string> names, cells;
-  std::stringstream hs(header), ls(line);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-  for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-  REQUIRE(names.size() == cells.size());
-  auto column = [&](const std::string& name) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == name) return std::stod(cells[i]);
-    FAIL("no column " << name);
-    return 0.0;
-  };
+  const cli_run::CsvRow column =
+      cli_run::draugen_rao_row(cli_run::work_dir("test_wet_section_history_files"), w,
+                               {"--height", "0", "--height", "100", "--height", "200"});
   const std::vector<std::string> z = {"0", "100", "200"};
   for (Eigen::Index h = 0; h < 3; ++h) {
     const std::string zs = z[static_cast<std::size_t>(h)];
-    const std::complex<double> v_rao(column("section_shear_z" + zs + "_re_N"),
-                                     column("section_shear_z" + zs + "_im_N"));
-    const std::complex<double> m_rao(column("section_moment_z" + zs + "_re_Nm"),
-                                     column("section_moment_z" + zs + "_im_Nm"));
+    const std::complex<double> v_rao(column["section_shear_z" + zs + "_re_N"],
+                                     column["section_shear_z" + zs + "_im_N"]);
+    const std::complex<double> m_rao(column["section_moment_z" + zs + "_re_Nm"],
+                                     column["section_moment_z" + zs + "_im_Nm"]);
     const std::complex<double> v_sim = fitted(V, h), m_sim = fitted(M, h);
     INFO("z = " << zs << ": shear " << v_sim << " rao " << v_rao << ", moment " << m_sim << " rao " << m_rao);
     CHECK(std::abs(std::abs(v_sim) / std::abs(v_rao) - 1) < 0.005);

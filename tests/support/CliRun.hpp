@@ -78,4 +78,39 @@ inline void check_bad_input(const std::string& command, const fs::path& file,
   std::cout << file.filename().string() << ": exit " << r.code << ", " << r.err;
 }
 
+/// `monotower rao` on a copy of models/draugen.toml in `dir` (rao writes MODEL.out / MODEL.err beside its
+/// input) at one frequency omega, with `extra` arguments; returns the CSV's column names and its one row.
+struct CsvRow {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  /// The value of the column `name` (the test fails if there is none).
+  double operator[](const std::string& name) const {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return values[i];
+    FAIL("no column " << name);
+    return 0.0;
+  }
+};
+inline CsvRow draugen_rao_row(const fs::path& dir, double omega, std::vector<std::string> extra = {}) {
+  const fs::path csv = dir / "rao.csv", model = dir / "draugen.toml";
+  fs::copy_file(fs::path(MONOTOWER_SOURCE_DIR) / "models/draugen.toml", model,
+                fs::copy_options::overwrite_existing);
+  std::vector<std::string> args = {"--omega-from", std::to_string(omega), "--omega-to", "1.0", "--count", "1",
+                                   "-o",           csv.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const Run rao = run("rao", model, args);
+  INFO(rao.err);
+  REQUIRE(rao.code == 0);
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  CsvRow r;
+  std::stringstream hs(header), ls(line);
+  for (std::string c; std::getline(hs, c, ',');) r.names.push_back(c);
+  for (std::string c; std::getline(ls, c, ',');) r.values.push_back(std::stod(c));
+  REQUIRE(r.names.size() == r.values.size());
+  return r;
+}
+
 }  // namespace cli_run
