@@ -5,6 +5,8 @@
 // time (each refused before any work: no output file appears, and the refusal takes well under the
 // work it prevents), [verify] labels and channels checked before the run, bad command lines, and bad
 // `verify` inputs (a rejected file is left byte for byte as it was).
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
@@ -290,11 +292,15 @@ namespace {
 
 // A finished 2-s run of the base scenario and a copy of it to spoil.
 fs::path good_run() {
+  // One file per process: CTest runs each TEST_CASE as its own process, in parallel under -j, and two of
+  // them re-simulating one shared verify_base.h5 made "leave it unchanged" fail now and then (the other
+  // process's run replaced the file between the two reads).
   static const fs::path file = [] {
-    const fs::path scenario = write_scenario("verify_base", base_scenario());
+    const std::string name = "verify_base_" + std::to_string(::getpid());
+    const fs::path scenario = write_scenario(name, base_scenario());
     const cli_run::Run r = cli_run::run("simulate", scenario);
     REQUIRE(r.code == 0);
-    return fs::path(cli_run::work_dir("test_bad_scenarios_files") / "verify_base.h5");
+    return fs::path(cli_run::work_dir("test_bad_scenarios_files") / (name + ".h5"));
   }();
   return file;
 }
