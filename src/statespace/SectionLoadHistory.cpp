@@ -1,4 +1,4 @@
-// Section loads of a time-domain run at dry heights; see SectionLoadHistory.hpp.
+// Section loads of a time-domain run: the structural, gravity and point-load rows; see SectionLoadHistory.hpp.
 #include "statespace/SectionLoadHistory.hpp"
 
 #include <cmath>

@@ -6,7 +6,8 @@
 //   V(z, t) = -M[T_V, w''] + sum_k F_k(t) [z_k > z],
 //   M(z, t) = -M[T_M, w''] - G[T_M, w] + sum_k F_k(t) (z_k - z) [z_k > z],
 // with w = xi . S q of the integrated DOFs, q'' the run's accelerations and F_k the horizontal point loads
-// (pulses) of the scenario. The rows M[T, xi_k], G[T, xi_k] are read off section_load_above with unit
+// (pulses) of the scenario. The rows M[T, xi_k], G[T, xi_k] are read off wet_section_load_above (with zero
+// hydrodynamic rows, so valid at any height) with unit
 // weights at omega = 1 and omega = 0 (the loads are linear in the weights and of that form in omega).
 // These rows hold the structural, gravity and point loads at any 0 <= z <= L; at a wet section
 // (z < Model::lowest_dry_height) statespace/WetSectionHistory adds the hydrodynamic loads on the part above.
