@@ -32,7 +32,7 @@ void legendre(int k, double a, double& p, double& dp, double& ddp) {
 
 BeamBasis::BeamBasis(const Model& model)
     : L_(model.tower.length), l2_(model.tower.caisson_height), h1_(model.tower.shaft_bottom) {
-  if (model.discretisation.basis == BasisKind::Elements) {
+  if (resolved_basis(model) == BasisKind::Elements) {
     build_elements(model);
     return;
   }
@@ -97,11 +97,7 @@ struct LegendreRun {
 
 void BeamBasis::build_elements(const Model& model) {
   const TowerGeometry geometry(model);
-  for (double z : geometry.breakpoints())
-    if (z >= 0.0 && z <= L_) nodes_.push_back(z);
-  if (nodes_.empty() || nodes_.front() > 0.0) nodes_.insert(nodes_.begin(), 0.0);
-  if (nodes_.back() < L_) nodes_.push_back(L_);
-  // (the breakpoints already hold the cuts of discretisation.element_max_length: TowerGeometry.cpp)
+  nodes_ = geometry.element_ends();  // merged, cut and graded (TowerGeometry.hpp)
   degree_ = model.discretisation.element_degree;
   const int nn = static_cast<int>(nodes_.size());
   value_index_.assign(static_cast<std::size_t>(nn), -1);

@@ -44,6 +44,9 @@ struct EigenArgs {
   std::string output;
   int modes = 8;
   std::vector<double> heights;  // --height: per-mode section loads in -o
+  double max_error = 1e-3;      // --max-error: warn above this estimated relative error
+  bool strict = false;          // --strict: such a warning is a failed check (exit 1)
+  bool no_estimate = false;     // --no-error-estimate
 };
 
 int run_eigen(const EigenArgs& a) {
@@ -61,8 +64,18 @@ int run_eigen(const EigenArgs& a) {
   opt.modes = a.modes;
   const OpenedHydro hydro = a.model.open_hydro_for(model);
   EigenAnalysis an(model, opt, hydro.database);
-  EigenReport report = make_eigen_report(an, a.modes);
+  std::unique_ptr<EigenAnalysis> richer;
+  OpenedHydro richer_hydro;
+  if (!a.no_estimate) {
+    const Model rich = richer_discretisation(model);
+    richer_hydro = a.model.open_richer_hydro_for(rich);
+    richer = std::make_unique<EigenAnalysis>(rich, opt, richer_hydro.database);
+  }
+  EigenReport report = make_eigen_report(an, a.modes, richer.get());
   store_hydro(hydro);
+  if (richer) store_hydro(richer_hydro);
+  const auto too_coarse = discretisation_warnings(report, model, a.max_error);
+  for (const auto& w : too_coarse) std::cerr << "warning: " << w << "\n";
   if (a.json) {
     std::cout << eigen_report_json(report) << "\n";
   } else {
@@ -76,7 +89,7 @@ int run_eigen(const EigenArgs& a) {
       if (!report.coupled.empty()) write_mode_loads(f, coupled, "/loads/modes/coupled", "coupled mode");
     });
   }
-  return 0;
+  return a.strict && !too_coarse.empty() ? 1 : 0;
 }
 
 }  // namespace
@@ -91,6 +104,12 @@ void register_eigen(CLI::App& app, std::vector<CommandRunner>& runners) {
                   "section height z (m) for the per-mode shear and bending moment in -o (repeatable)");
   cmd->add_option("--modes", args->modes, "number of structural modes reported (default 8)")
       ->check(CLI::Range(1, 100));
+  cmd->add_option("--max-error", args->max_error,
+                  "warn when a period's estimated relative discretisation error exceeds this (default 1e-3)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--strict", args->strict, "a period above --max-error is a failed check: exit 1");
+  cmd->add_flag("--no-error-estimate", args->no_estimate,
+                "skip the richer discretisation behind the error estimates (about halves the cost)");
   runners.push_back({cmd, [args] { return run_eigen(*args); }});
 }
 

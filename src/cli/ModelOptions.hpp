@@ -67,6 +67,14 @@ struct ModelOptions {
     const AnalysisOptions a = analysis();
     return open_hydro(model, a.external, a.internal, hydro);
   }
+  /// The database of richer_discretisation(model) (DiscretisationError.hpp) for the error estimates: the
+  /// cache as for the model (a --hydro file holds the model's own basis only), store_hydro after the run.
+  OpenedHydro open_richer_hydro_for(const Model& richer) const {
+    const AnalysisOptions a = analysis();
+    HydroSource source = hydro;
+    source.file.clear();
+    return open_hydro(richer, a.external, a.internal, source);
+  }
   std::vector<Override> overrides() const {
     std::vector<Override> o;
     for (const auto& s : sets) o.push_back(parse_override(s));

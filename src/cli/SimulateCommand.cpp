@@ -1,6 +1,7 @@
 // `monotower simulate SCENARIO [--set key=value]... [-o FILE] [--csv] [--verify]`: one time-domain run.
 #include <fmt/core.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -8,6 +9,7 @@
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
+#include "eigen/DiscretisationError.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
 #include "output/Hdf5File.hpp"
@@ -50,8 +52,13 @@ int run_simulate(const SimulateArgs& a) {
   opt.external = hydro_level("--external", a.external);
   opt.internal = hydro_level("--internal", a.internal);
   const OpenedHydro hydro = open_hydro(sc.model, opt.external, opt.internal, a.hydro);
-  simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true);
+  HydroSource richer_source = a.hydro;  // a --hydro file holds the model's own basis only
+  richer_source.file.clear();
+  const OpenedHydro richer =
+      open_hydro(richer_discretisation(sc.model), opt.external, opt.internal, richer_source);
+  simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true, richer.database);
   store_hydro(hydro);  // the kernel's B(omega) included
+  store_hydro(richer);
   if (a.verify) return run_verify(sc.output_file, spectral::VerifyRequest{}, false);
   return 0;
 }
@@ -59,7 +66,8 @@ int run_simulate(const SimulateArgs& a) {
 }  // namespace
 
 void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
-                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report) {
+                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report,
+                       std::shared_ptr<const HydroDatabase> richer_hydro) {
   // [waves]: every check before the heavy work (waves/WaveHistory).
   const waves::WavePlan wave_plan =
       waves::plan_waves(sc.waves, sc.model, name_of(sc.simulation.radiation, kRadiationNames),
@@ -71,6 +79,13 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   TimeDomainModel td = build_time_domain(an, sc);
   const int reported_modes = std::min(td.modes, 12);
   std::vector<Mode> coupled = an.coupled_modes(reported_modes);
+  std::vector<double> coupled_errors;  // DiscretisationError.hpp
+  std::string richer_text;
+  if (richer_hydro) {
+    const EigenAnalysis richer(richer_discretisation(sc.model), opt, std::move(richer_hydro));
+    const PeriodErrors e = estimate_period_errors(an, {}, coupled, std::nan(""), richer);
+    coupled_errors = e.coupled, richer_text = e.richer;
+  }
   // The [verify] labels against the modes the file will hold, before the integration starts.
   const bool frozen =
       sc.simulation.radiation == RadiationKind::Frozen || sc.simulation.radiation == RadiationKind::None;
@@ -114,9 +129,17 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
                         section_loads, wet_notes);
   if (report)
     for (const auto& n : wet_notes) std::cerr << n << "\n";
+  auto write_errors = [&](Hdf5File& f) {
+    if (!coupled_errors.empty())
+      f.write("/eigen/coupled_period_errors", coupled_errors, "1",
+              "estimated relative discretisation error of /eigen/coupled_periods, against a richer "
+              "discretisation (" +
+                  richer_text + ")");
+  };
   std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) {
     write_base_loads(f, base_rows, base_loads);
     write_section_loads(f, section_rows, section_loads);
+    write_errors(f);
   };
   if (wave_history) {
     auto wave_record = std::make_shared<WaveRunRecord>(
@@ -125,6 +148,7 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
       write_base_loads(f, base_rows, base_loads);
       write_section_loads(f, section_rows, section_loads);
       write_wave_output(f, wave_plan, *wave_record);
+      write_errors(f);
     };
   }
   {

@@ -46,6 +46,19 @@ int iterate_mode(int k, bool dependent, const AnalysisOptions& o, const char* wh
                        ": the sigma^2 iteration did not converge in " + std::to_string(o.max_iterations) +
                        " iterations");
 }
+// A period that is not a finite positive number is a numerical failure, never a result (issue 18): sigma^2
+// <= 0 or NaN means the stiffness is singular or indefinite (a buckled tower: the axial compression N(z)
+// or the top body's weight beats the bending stiffness) or the matrices hold a non-finite entry.
+void check_eigenvalue(const Model& m, const char* what, int k, double lambda) {
+  if (std::isfinite(lambda) && lambda > 0) return;
+  throw NumericalError(m.source_file + ": " + what + " mode " + std::to_string(k + 1) +
+                       ": sigma^2 = " + std::to_string(lambda) +
+                       (std::isfinite(lambda)
+                            ? " <= 0: the stiffness matrix is singular or indefinite (gravity, top_body mass "
+                              "and centre_of_gravity against the bending stiffness: the tower buckles)"
+                            : ": a non-finite entry in the modal matrices (check the model's numbers)"));
+}
+
 }  // namespace
 
 EigenAnalysis::EigenAnalysis(const Model& model, AnalysisOptions options,
@@ -102,6 +115,30 @@ Mode EigenAnalysis::finish_mode(const Eigen::VectorXd& b, const Eigen::VectorXd&
   return m;
 }
 
+EigenPairs EigenAnalysis::structural_pairs(double omega) const {
+  return solve_symmetric_definite(structure_.stiffness, mass_matrix(omega));
+}
+
+void EigenAnalysis::coupled_matrices(double omega, Eigen::MatrixXd& A, Eigen::MatrixXd& B) const {
+  const int q = basis_.size(), qs = sloshing_.count(), n = q + qs;
+  // eq. (58): [M_A 0; 0 E_A] - sigma^2 [M_B D^T; D E_B]
+  A = Eigen::MatrixXd::Zero(n, n);
+  B = Eigen::MatrixXd::Zero(n, n);
+  A.topLeftCorner(q, q) = structure_.stiffness;
+  B.topLeftCorner(q, q) = mass_matrix(omega);
+  if (qs == 0) return;
+  A.bottomRightCorner(qs, qs) = sloshing_.stiffness_diagonal().asDiagonal();
+  B.bottomLeftCorner(qs, q) = hydro_->internal().coupling;
+  B.topRightCorner(q, qs) = hydro_->internal().coupling.transpose();
+  B.bottomRightCorner(qs, qs) = sloshing_.mass_diagonal().asDiagonal();
+}
+
+EigenPairs EigenAnalysis::coupled_pairs(double omega) const {
+  Eigen::MatrixXd A, B;
+  coupled_matrices(omega, A, B);
+  return solve_symmetric_definite(A, B);
+}
+
 std::vector<Mode> EigenAnalysis::structural_modes(int count) const {
   const int q = basis_.size();
   count = std::min(count, q);
@@ -109,14 +146,14 @@ std::vector<Mode> EigenAnalysis::structural_modes(int count) const {
   // Start every mode from the matrices at the first mode's strip estimate; then iterate mode k on its
   // own sigma^2 (eq. 57 is nonlinear in sigma^2 through the external added mass).
   const bool dependent = model_.has_sea() && hydro_->level() != HydroLevel::Strip;
-  EigenPairs first = solve_symmetric_definite(structure_.stiffness, mass_matrix(1.0));
+  EigenPairs first = structural_pairs(1.0);
   modes.resize(static_cast<std::size_t>(std::max(count, 0)));
   run_independent(count, [&](int k) {
     double lam = first.values[k];
     Eigen::VectorXd b = first.vectors.col(k);
     const int it = iterate_mode(
-        k, dependent, options_, "structural (57)",
-        [&](double w) { return solve_symmetric_definite(structure_.stiffness, mass_matrix(w)); }, lam, b);
+        k, dependent, options_, "structural (57)", [&](double w) { return structural_pairs(w); }, lam, b);
+    check_eigenvalue(model_, "structural (57)", k, lam);
     modes[static_cast<std::size_t>(k)] = finish_mode(b, Eigen::VectorXd(), lam, it);
   });
   return modes;
@@ -127,21 +164,8 @@ std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
   if (qs == 0) return structural_modes(count);
   const int n = q + qs;
   count = std::min(count, n);
-  auto assemble = [&](double omega, Eigen::MatrixXd& A, Eigen::MatrixXd& B) {
-    // eq. (58): [M_A 0; 0 E_A] - sigma^2 [M_B D^T; D E_B]
-    A = Eigen::MatrixXd::Zero(n, n);
-    B = Eigen::MatrixXd::Zero(n, n);
-    A.topLeftCorner(q, q) = structure_.stiffness;
-    A.bottomRightCorner(qs, qs) = sloshing_.stiffness_diagonal().asDiagonal();
-    B.topLeftCorner(q, q) = mass_matrix(omega);
-    B.bottomLeftCorner(qs, q) = hydro_->internal().coupling;
-    B.topRightCorner(q, qs) = hydro_->internal().coupling.transpose();
-    B.bottomRightCorner(qs, qs) = sloshing_.mass_diagonal().asDiagonal();
-  };
   const bool dependent = model_.has_sea() && hydro_->level() != HydroLevel::Strip;
-  Eigen::MatrixXd A0, B0;
-  assemble(1.0, A0, B0);
-  EigenPairs first = solve_symmetric_definite(A0, B0);
+  EigenPairs first = coupled_pairs(1.0);
   std::vector<Mode> modes(static_cast<std::size_t>(std::max(count, 0)));
   run_independent(count, [&](int k) {
     Eigen::MatrixXd A, B;  // each mode (thread) its own matrices
@@ -150,11 +174,12 @@ std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
     const int it = iterate_mode(
         k, dependent, options_, "coupled (58)",
         [&](double w) {
-          assemble(w, A, B);
+          coupled_matrices(w, A, B);
           return solve_symmetric_definite(A, B);
         },
         lam, x);
-    assemble(std::sqrt(std::max(lam, 1e-12)), A, B);
+    check_eigenvalue(model_, "coupled (58)", k, lam);
+    coupled_matrices(std::sqrt(std::max(lam, 1e-12)), A, B);
     Mode m = finish_mode(x.head(q), x.tail(qs), lam, it);
     // Kinetic-energy share of the sloshing block: x^T B x split into structure, sloshing and coupling;
     // the coupling term is shared equally (README: classification rule).

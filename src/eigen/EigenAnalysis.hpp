@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "basis/BeamBasis.hpp"
+#include "eigen/SymmetricDefinite.hpp"
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/ExternalWater.hpp"
 #include "hydro/HeaveRadiation.hpp"
@@ -79,6 +80,13 @@ class EigenAnalysis {
   HydroSample kernel_at(double omega) const;
   /// M_B(sigma^2) = structural + internal + external added mass at omega.
   Eigen::MatrixXd mass_matrix(double omega) const;
+
+  /// The eigenpairs of (57) / (58) at the matrices of one omega (ascending lambda = sigma^2, B-orthonormal
+  /// vectors: basis weights b, then for (58) the sloshing coordinates beta).
+  EigenPairs structural_pairs(double omega) const;
+  EigenPairs coupled_pairs(double omega) const;
+  /// The matrices of (58) at omega: [M_A 0; 0 E_A] and [M_B D^T; D E_B].
+  void coupled_matrices(double omega, Eigen::MatrixXd& stiffness, Eigen::MatrixXd& mass) const;
 
   /// (57): structural modes, each at its own sigma^2.
   std::vector<Mode> structural_modes(int count) const;

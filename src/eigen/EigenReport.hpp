@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "eigen/DiscretisationError.hpp"
 #include "eigen/EigenAnalysis.hpp"
 
 namespace monotower {
@@ -17,9 +18,19 @@ struct EigenReport {
   double beam_mass = 0, liquid_mass = 0, top_mass = 0, top_inertia = 0;
   SoilSprings soil;
   int basis_size = 0;
+  std::string basis_note;  // which basis "auto" chose and why, and the breakpoints merged into steps
+  bool dry = false;        // neither sea water nor contained liquid: the periods are a beam's alone
+  PeriodErrors errors;     // estimated relative discretisation errors (DiscretisationError.hpp)
 };
 
-/// The report of the analysis' first `modes` structural and coupled modes.
-EigenReport make_eigen_report(const EigenAnalysis& analysis, int modes);
+/// The report of the analysis' first `modes` structural and coupled modes; with `richer` (an analysis of
+/// richer_discretisation(analysis.model())) every period carries its estimated discretisation error.
+EigenReport make_eigen_report(const EigenAnalysis& analysis, int modes,
+                              const EigenAnalysis* richer = nullptr);
+
+/// One line per period whose estimated error exceeds max_error: the model, the mode, the estimate and what
+/// to change in the model file (empty when none does or nothing was estimated).
+std::vector<std::string> discretisation_warnings(const EigenReport& report, const Model& model,
+                                                 double max_error);
 
 }  // namespace monotower

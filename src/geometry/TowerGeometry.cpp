@@ -7,6 +7,7 @@
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "core/Quadrature.hpp"
+#include "core/ValueText.hpp"
 
 namespace monotower {
 namespace {
@@ -62,6 +63,56 @@ void smooth(PiecewiseQuadratic& f, double eps, double h1, double l2, const std::
   }
   p = out;
 }
+// The element ends of the "elements" basis (TowerGeometry::element_ends): merge, then cut.
+std::vector<double> element_mesh(const std::vector<double>& breaks, double L, double max_length,
+                                 std::string& note) {
+  // 1. Merge: breakpoints within delta of the first of their cluster are one element end, at the middle of
+  // the cluster (0 or L for a cluster at an end). Why not a short element: the bending stiffness of an
+  // element of length h grows like E I / h^3, so the low modes, whose energy lies in the long elements,
+  // keep only eps (L / h)^3 of relative accuracy in double precision, whatever the grading of the mesh
+  // (measured on the IEA-15 tower with 3-mm ramps: T1 +0.3 %, with 1-cm ramps 2e-5). A cluster is a step
+  // or a short ramp of the properties; with the end at its middle the second derivative of the elements
+  // jumps where the ramp's does on average, an energy error of about (w / L) (jump of E I / E I)^2 / 12 for
+  // a ramp of width w.
+  const double delta = kStepMergeTolerance * L;
+  std::vector<double> inside;
+  for (double z : breaks)
+    if (z > 0.0 && z < L) inside.push_back(z);
+  std::vector<double> ends{0.0};
+  int merged = 0;
+  double widest = 0, widest_at = 0;
+  for (std::size_t i = 0; i < inside.size();) {
+    std::size_t j = i;
+    while (j + 1 < inside.size() && inside[j + 1] - inside[i] < delta) ++j;
+    const double lo = inside[i], hi = inside[j];
+    double end = 0.5 * (lo + hi);
+    if (lo < delta) end = 0.0;    // a cluster at the base
+    if (L - hi < delta) end = L;  // at the top
+    if (j > i || end == 0.0 || end == L) {
+      merged += static_cast<int>(j - i) + (end == 0.0 || end == L ? 1 : 0);
+      if (hi - lo >= widest) widest = hi - lo, widest_at = lo;
+    }
+    if (end > ends.back()) ends.push_back(end);
+    i = j + 1;
+  }
+  if (ends.back() < L) ends.push_back(L);
+  if (merged > 0)
+    note = std::to_string(merged) + " breakpoint" + (merged > 1 ? "s" : "") + " closer than " +
+           number_text(kStepMergeTolerance) + " L = " + number_text(delta, 4) +
+           " m to a neighbour merged into one element end (a step; the widest cluster " +
+           number_text(widest, 4) + " m at z = " + number_text(widest_at, 8) +
+           " m); the properties between them are still integrated exactly";
+  // 2. Cut to at most max_length (automatic: L / 10).
+  const double hmax = max_length > 0 ? max_length : L / kAutomaticElementsPerLength;
+  std::vector<double> cut{0.0};
+  for (std::size_t i = 1; i < ends.size(); ++i) {
+    const double a = ends[i - 1], b = ends[i];
+    const int parts = std::max(1, static_cast<int>(std::ceil((b - a) / hmax - 1e-12)));
+    for (int k = 1; k <= parts; ++k) cut.push_back(k == parts ? b : a + (b - a) * k / parts);
+  }
+  return cut;
+}
+
 }  // namespace
 
 const PiecewiseQuadratic::Piece& PiecewiseQuadratic::piece(double z, Side side) const {
@@ -111,19 +162,17 @@ TowerGeometry::TowerGeometry(const Model& model) : model_(model) {
   breaks_.erase(
       std::unique(breaks_.begin(), breaks_.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
       breaks_.end());
-  // The "elements" basis ends its elements at the breakpoints; where element_max_length cuts a piece further,
-  // those ends join the breakpoints too, so that every quadrature of every stage (structure, hydrodynamics)
-  // splits where the basis' second derivative jumps (a Gauss piece across an element end loses the
-  // spectral accuracy: measured 1e-5 on T1 at 30 m elements, README "A basis that converges on steps").
-  const double hmax = model.discretisation.element_max_length;
-  if (model.discretisation.basis == BasisKind::Elements && hmax > 0) {
-    std::vector<double> cut{breaks_.front()};
-    for (std::size_t i = 1; i < breaks_.size(); ++i) {
-      const double a = breaks_[i - 1], b = breaks_[i];
-      const int parts = std::max(1, static_cast<int>(std::ceil((b - a) / hmax - 1e-12)));
-      for (int k = 1; k <= parts; ++k) cut.push_back(k == parts ? b : a + (b - a) * k / parts);
-    }
-    breaks_ = cut;
+  if (resolved_basis(model) == BasisKind::Elements) {
+    element_ends_ = element_mesh(breaks_, t.length, model.discretisation.element_max_length, mesh_note_);
+    // Every element end joins the breakpoints, so that every quadrature of every stage (structure,
+    // hydrodynamics) splits where the basis' second derivative jumps (a Gauss piece across an element end
+    // loses the spectral accuracy: measured 1e-5 on T1 at 30 m elements, README "Choosing the basis"); the
+    // merged breakpoints stay, so the properties between a merged pair are still integrated exactly.
+    std::vector<double> all = breaks_;
+    all.insert(all.end(), element_ends_.begin(), element_ends_.end());
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    breaks_ = all;
   }
 
   const auto& d = model.discretisation;

@@ -2,11 +2,17 @@
 // Geometry stage: Model -> R_e(z), R_i(z) (linear spline with C1 smoothing at interior kinks,
 // Appendix C), rho_b(z), E(z), the section properties S_b, I, S_i, S_e (section 2.1) and the
 // effective axial force N(z) of eqs. (20)-(23). Pure functions of z; no basis, no hydrodynamics.
+#include <string>
 #include <vector>
 
 #include "model/Model.hpp"
 
 namespace monotower {
+
+/// Breakpoints closer than this times L are one element end (TowerGeometry::element_ends).
+inline constexpr double kStepMergeTolerance = 1e-3;
+/// element_max_length = 0: elements of at most L / kAutomaticElementsPerLength.
+inline constexpr double kAutomaticElementsPerLength = 10.0;
 
 /// Which one-sided limit to take at a jump (of R_e, R_i; e.g. R_e at l2, R_i at h1).
 enum class Side { Below, Above };
@@ -53,8 +59,17 @@ class TowerGeometry {
   double axial_force(double z) const;
 
   /// Every z in [0, L] where a property or its slope is not smooth (profile points, smoothing
-  /// interval ends, segment ends, h1, l2, d, h1+h), sorted and unique.
+  /// interval ends, segment ends, section stations, point masses, h1, l2, d, h1+h) and, with the
+  /// "elements" basis, every element end: sorted and unique. Every quadrature of every stage splits here.
   const std::vector<double>& breakpoints() const { return breaks_; }
+  /// The element ends z_0 = 0 < ... < z_E = L of the "elements" basis (empty for "paper"): the breakpoints,
+  /// a cluster of them within kStepMergeTolerance L merged into one end at its middle (a step written as two
+  /// stations 1 mm apart is one end: a 1-mm element between them would carry a stiffness (L / h)^3 times
+  /// that of the long elements and take every digit of the low modes with it), then cut to at most
+  /// element_max_length (automatic: L / 10) (README, "Choosing the basis").
+  const std::vector<double>& element_ends() const { return element_ends_; }
+  /// One line on the breakpoints merged into steps ("" when none was).
+  const std::string& mesh_note() const { return mesh_note_; }
 
   /// Named radii of the paper: r1 = R_e(l2+), r2 = R_e(l2-) = R_e(0), r3 = R_e(d), R0 = R_i(h1+),
   /// r0 = R_i(h1 + h).
@@ -75,7 +90,8 @@ class TowerGeometry {
   double table_value(const std::vector<double>& column, double z) const;
   const Model& model_;
   PiecewiseQuadratic re_, ri_;
-  std::vector<double> breaks_;
+  std::vector<double> breaks_, element_ends_;
+  std::string mesh_note_;
   double beam_mass_ = 0.0, liquid_mass_ = 0.0;
 };
 

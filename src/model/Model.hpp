@@ -81,10 +81,11 @@ struct TopBody {
   double inertia = 0.0;            // I_p11 about the tower-top point (eq. 4), kg m^2
 };
 
-/// discretisation.basis: "paper", the global sets (59)-(62); "elements", C1 elements split at every breakpoint.
-enum class BasisKind { Paper, Elements };
-inline constexpr NameTable<BasisKind, 2> kBasisNames{
-    {{BasisKind::Paper, "paper"}, {BasisKind::Elements, "elements"}}};
+/// discretisation.basis: "paper", the global sets (59)-(62); "elements", C1 elements split at every breakpoint;
+/// "auto" (the default), whichever of the two converges on the model (resolved_basis below).
+enum class BasisKind { Auto, Paper, Elements };
+inline constexpr NameTable<BasisKind, 3> kBasisNames{
+    {{BasisKind::Auto, "auto"}, {BasisKind::Paper, "paper"}, {BasisKind::Elements, "elements"}}};
 
 struct Discretisation {
   int beam_functions[3] = {14, 4, 3};  // n1, n2, n3: sets (59), (60), (61)
@@ -95,10 +96,10 @@ struct Discretisation {
   int quadrature_points = 16;          // Gauss points per piece (pieces at most quadrature_max_piece m)
   double quadrature_max_piece = 10.0;  // m
   /// "paper": the global sets (59)-(62) split at h1 and l2; "elements": C1 hierarchical elements split at
-  /// every breakpoint of the geometry (BeamBasis.hpp).
-  BasisKind basis = BasisKind::Paper;
+  /// every breakpoint of the geometry (BeamBasis.hpp); "auto": resolved_basis(model).
+  BasisKind basis = BasisKind::Auto;
   int element_degree = 7;           // polynomial degree p >= 3 on each element
-  double element_max_length = 0.0;  // m; longer elements are cut into equal parts (0: no limit)
+  double element_max_length = 0.0;  // m; longer elements are cut into equal parts (0: automatic, L / 10)
 };
 
 /// N(z): "weight-above" integrates what lies above z (effective axial force, errata 2);
@@ -145,5 +146,13 @@ struct Model {
     return has_liquid() ? std::max(z, tower.inner_liquid_level) : z;
   }
 };
+
+/// The basis a model is discretised with: "paper" and "elements" as asked; "auto" gives the paper's sets
+/// where they converge spectrally (every jump of a structural property at h1 or l2, the only places where
+/// their second derivative may jump; no point masses, no section table) and elements everywhere else (a
+/// step at another height converges like 1/n in the global sets: README, "Choosing the basis").
+BasisKind resolved_basis(const Model& model);
+/// One line saying which basis "auto" chose and why ("" when the file named the basis).
+std::string basis_choice_note(const Model& model);
 
 }  // namespace monotower

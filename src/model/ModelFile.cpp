@@ -321,7 +321,7 @@ Model load_model_text(const std::string& text, const std::string& label,
   ds.element_degree = r.integer_or("discretisation.element_degree", ds.element_degree, 3, 30);
   ds.element_max_length =
       r.number_or("discretisation.element_max_length", ds.element_max_length, Rule::NonNegative);
-  if (ds.basis == BasisKind::Paper &&
+  if (resolved_basis(m) == BasisKind::Paper &&
       ds.beam_functions[0] + ds.beam_functions[1] + ds.beam_functions[2] + (soil.rigid ? 0 : 2) == 0)
     throw InputError(label, "discretisation.beam_functions", "[0, 0, 0]",
                      "a clamped tower needs at least one beam function");

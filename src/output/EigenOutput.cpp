@@ -13,30 +13,57 @@ static std::string describe(const Mode& md) {
   return fmt::format("tip {:+.3f} m, base {:+.4f} m, base tilt x L {:+.4f} m", md.tip, md.base, md.base_tilt);
 }
 
+namespace {
+// "2.1e-07", or "-" where no estimate was made or it is not a number.
+std::string error_text(const std::vector<double>& e, std::size_t k) {
+  return k < e.size() && std::isfinite(e[k]) ? fmt::format("{:.1e}", e[k]) : std::string("-");
+}
+}  // namespace
+
 void print_eigen_table(std::ostream& os, const EigenReport& r) {
+  const bool est = r.errors.present;
   os << fmt::format("monotower eigen: {}   (external: {}, internal: {}; Q = {})\n", r.name, r.hydro_external,
                     r.hydro_internal, r.basis_size);
+  if (!r.basis_note.empty()) os << "  " << r.basis_note << "\n";
+  if (est) os << "  est. error: relative, against a richer discretisation (" << r.errors.richer << ")\n";
   os << "\nStructural eigenperiods (57), sloshing neglected; mode scaled to max|W| = 1 m\n";
-  os << fmt::format("  {:>4}  {:>12}  {}\n", "k", "T_k [s]", "shape");
-  for (std::size_t k = 0; k < r.structural.size(); ++k)
-    os << fmt::format("  {:>4}  {:>12.6f}  {}\n", k + 1, r.structural[k].period, describe(r.structural[k]));
+  // A dry tower is what a wind engineer runs in BModes: frequencies in Hz beside the periods.
+  os << fmt::format("  {:>4}  {:>12}{}{}  {}\n", "k", "T_k [s]",
+                    r.dry ? fmt::format("  {:>10}", "f_k [Hz]") : "",
+                    est ? fmt::format("  {:>10}", "est. error") : "", "shape");
+  for (std::size_t k = 0; k < r.structural.size(); ++k) {
+    const double t = r.structural[k].period;
+    os << fmt::format(
+        "  {:>4}  {:>12.6f}{}{}  {}\n", k + 1, t, r.dry ? fmt::format("  {:>10.5f}", 1.0 / t) : "",
+        est ? fmt::format("  {:>10}", error_text(r.errors.structural, k)) : "", describe(r.structural[k]));
+  }
   if (!r.sloshing_periods.empty()) {
     os << "\nNatural sloshing periods (63)\n";
     for (std::size_t k = 0; k < r.sloshing_periods.size(); ++k)
-      os << fmt::format("  T_s{:<2} {:>12.6f} s\n", k + 1, r.sloshing_periods[k]);
+      os << fmt::format("  T_s{:<2} {:>12.6f} s{}\n", k + 1, r.sloshing_periods[k],
+                        est ? "   est. error " + error_text(r.errors.sloshing, k) : "");
   }
   if (!r.coupled.empty()) {
     os << "\nCoupled structure-sloshing eigenperiods (58)\n";
-    os << fmt::format("  {:>4}  {:>12}  {:>10}  {:>9}  {}\n", "k", "T_ck [s]", "kind", "slosh E", "shape");
+    os << fmt::format("  {:>4}  {:>12}{}  {:>10}  {:>9}  {}\n", "k", "T_ck [s]",
+                      est ? fmt::format("  {:>10}", "est. error") : "", "kind", "slosh E", "shape");
     for (std::size_t k = 0; k < r.coupled.size(); ++k)
-      os << fmt::format("  {:>4}  {:>12.6f}  {:>10}  {:>8.1f}%  {}\n", k + 1, r.coupled[k].period,
+      os << fmt::format("  {:>4}  {:>12.6f}{}  {:>10}  {:>8.1f}%  {}\n", k + 1, r.coupled[k].period,
+                        est ? fmt::format("  {:>10}", error_text(r.errors.coupled, k)) : "",
                         r.coupled[k].kind, 100 * r.coupled[k].sloshing_energy_share, describe(r.coupled[k]));
   }
   os << "\nHeave\n";
-  os << fmt::format("  dry heave period T0 (40)       {:>12.6f} s\n", r.heave_dry_period);
+  if (std::isfinite(r.heave_dry_period)) {
+    os << fmt::format("  dry heave period T0 (40)       {:>12.6f} s\n", r.heave_dry_period);
+  } else {
+    os << (r.soil.rigid ? (r.dry ? "  heave: not applicable (clamped base, no water)\n"
+                                 : "  heave: not applicable (clamped base)\n")
+                        : "  heave: not applicable\n");
+  }
   if (std::isfinite(r.heave_period))
-    os << fmt::format("  heave period T_c0 (40)         {:>12.6f} s   A33/M = {:.4f}\n", r.heave_period,
-                      r.heave_added_mass_ratio);
+    os << fmt::format("  heave period T_c0 (40)         {:>12.6f} s   A33/M = {:.4f}{}\n", r.heave_period,
+                      r.heave_added_mass_ratio,
+                      est ? "   est. error " + error_text({r.errors.heave}, 0) : "");
   os << "\nMasses\n";
   os << fmt::format("  beam M_b                       {:>14.6e} kg\n", r.beam_mass);
   os << fmt::format("  contained liquid M_l           {:>14.6e} kg\n", r.liquid_mass);
@@ -82,7 +109,20 @@ std::string eigen_report_json(const EigenReport& r) {
       .add("top_mass", r.top_mass)
       .add("top_inertia", r.top_inertia)
       .add("soil", soil)
-      .add("basis_size", r.basis_size);
+      .add("basis_size", r.basis_size)
+      .add("basis_note", r.basis_note);
+  if (r.dry) {
+    std::vector<double> f;
+    for (double t : ts) f.push_back(1.0 / t);
+    o.add("structural_frequencies", f);
+  }
+  if (r.errors.present) {
+    o.add("structural_period_errors", r.errors.structural)
+        .add("coupled_period_errors", r.errors.coupled)
+        .add("sloshing_period_errors", r.errors.sloshing)
+        .add("heave_period_error", r.errors.heave)
+        .add("error_estimate", "relative, against " + r.errors.richer);
+  }
   return o.str();
 }
 
@@ -194,6 +234,18 @@ void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const Ei
           "heave period T_c0, the root of (40) with A33 (NaN without heave added mass)");
   f.write("/eigen/heave_added_mass_ratio", std::vector<double>{r.heave_added_mass_ratio}, "1",
           "A33 / (M_p + M_b + M_l) at T_c0");
+  if (r.errors.present) {
+    const std::string against = " (relative, against a richer discretisation: " + r.errors.richer + ")";
+    f.write("/eigen/structural_period_errors", r.errors.structural, "1",
+            "estimated discretisation error of /eigen/structural_periods" + against);
+    f.write("/eigen/sloshing_period_errors", r.errors.sloshing, "1",
+            "estimated discretisation error of /eigen/sloshing_periods" + against);
+    if (!r.coupled.empty())
+      f.write("/eigen/coupled_period_errors", r.errors.coupled, "1",
+              "estimated discretisation error of /eigen/coupled_periods" + against);
+    f.write("/eigen/heave_period_error", std::vector<double>{r.errors.heave}, "1",
+            "estimated discretisation error of /eigen/heave_period (NaN: no heave period)" + against);
+  }
   f.write("/basis/size", std::vector<double>{double(r.basis_size)}, "1", an.basis().description());
   if (more) more(f);
   f.commit();
