@@ -87,9 +87,11 @@ Model richer_discretisation(const Model& model) {
   } else {
     d.element_degree = std::min(30, d.element_degree + 2);
   }
-  d.internal_trefftz = std::min(200, (3 * d.internal_trefftz + 1) / 2);
-  d.external_trefftz = std::min(200, (3 * d.external_trefftz + 1) / 2);
-  d.heave_trefftz = std::min(200, (3 * d.heave_trefftz + 1) / 2);
+  // The Trefftz sets converge exponentially (README, "Convergence"): a quarter more members shows their
+  // error, and keeps the estimate within the cost of the analysis itself (the richer solves dominate it).
+  d.internal_trefftz = std::min(200, (5 * d.internal_trefftz + 3) / 4);
+  d.external_trefftz = std::min(200, (5 * d.external_trefftz + 3) / 4);
+  d.heave_trefftz = std::min(200, (5 * d.heave_trefftz + 3) / 4);
   if (d.sloshing_modes > 0) d.sloshing_modes = more(d.sloshing_modes, 2, 50);
   d.quadrature_points = std::min(64, d.quadrature_points + 8);
   return r;

@@ -33,7 +33,7 @@ struct PeriodErrors {
 };
 
 /// The model with a richer discretisation: basis "paper" n_i + max(2, ceil(n_i / 2)) functions per set,
-/// "elements" degree p + 2 on the same element ends; q1, q2, q3 times 1.5; Q_s + max(2, ceil(Q_s / 2))
+/// "elements" degree p + 2 on the same element ends; q1, q2, q3 times 1.25; Q_s + max(2, ceil(Q_s / 2))
 /// sloshing modes; 8 more Gauss points per piece (each within the model file's limits).
 Model richer_discretisation(const Model& model);
 /// One line describing what richer_discretisation changed.
