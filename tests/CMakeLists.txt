@@ -59,3 +59,7 @@ endforeach()
 add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layering.py
          ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/layers.txt)
 set_tests_properties(layering PROPERTIES LABELS quick)
+# The brief's "no source file above 700 lines", on src/.
+add_test(NAME file_sizes COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_file_sizes.py 700
+         ${CMAKE_SOURCE_DIR}/src)
+set_tests_properties(file_sizes PROPERTIES LABELS quick)

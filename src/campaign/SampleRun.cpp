@@ -13,7 +13,7 @@
 #include "eigen/HeaveEigen.hpp"
 #include "output/Hdf5File.hpp"
 #include "scenario/Scenario.hpp"
-#include "spectral/VerificationFile.hpp"
+#include "spectral/RunVerification.hpp"
 
 namespace monotower::campaign {
 namespace fs = std::filesystem;
@@ -74,14 +74,14 @@ void eigen_outputs(const Campaign& c, const EigenAnalysis& an, std::vector<doubl
   }
 }
 
-// Time-history statistics and the spectral check of one simulate output file.
+// Time-history statistics and the checks that fit one simulate output file (as simulate --verify).
 void scenario_outputs(const Campaign& c, const Scenario& sc, std::vector<double>& out) {
   std::lock_guard<std::mutex> lock(hdf5_mutex());
   bool passed = false;
   if (c.needs_verification()) {
     spectral::VerifyRequest request;
     request.write = false;
-    passed = spectral::verify_file(sc.output_file, request).passed;
+    passed = spectral::verify_run(sc.output_file, spectral::checks_for_run(sc.output_file), request).passed();
   }
   Hdf5Reader file(sc.output_file);
   for (std::size_t j = 0; j < c.outputs.size(); ++j) {

@@ -7,6 +7,7 @@
 namespace monotower {
 namespace spectral {
 struct VerifyRequest;
+struct RunChecks;
 }
 struct Scenario;
 enum class HydroLevel;
@@ -28,9 +29,14 @@ void register_verify(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_import(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_campaign(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_rao(CLI::App& app, std::vector<CommandRunner>& runners);
-/// The spectral check of a simulate output file, printed (VerifyCommand.cpp; simulate --verify uses it):
-/// 0 on a pass; throws CheckFailed (exit 1) on a failed or missing mode, InputError on bad input.
-int run_verify(const std::string& file, const spectral::VerifyRequest& request, bool json);
+/// The checks `checks` of a simulate output file, printed (VerifyCommand.cpp): 0 on a pass; throws
+/// CheckFailed (exit 1) on a failed or missing mode, a still record or a failed wave row, InputError on
+/// bad input.
+int run_verify(const std::string& file, const spectral::RunChecks& checks,
+               const spectral::VerifyRequest& request, bool json);
+/// The checks that fit the run in `file` (spectral/RunVerification.hpp), with the scenario's settings
+/// (simulate --verify).
+int run_fitting_checks(const std::string& file);
 
 /// The simulate pipeline on a loaded scenario (SimulateCommand.cpp; campaigns of scenarios use it): eigen,
 /// time-domain model, integration, the output file sc.output_file (and its CSV). `report`: progress line

@@ -52,7 +52,7 @@ int run_simulate(const SimulateArgs& a) {
   const OpenedHydro hydro = open_hydro(sc.model, opt.external, opt.internal, a.hydro);
   simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true);
   store_hydro(hydro);  // the kernel's B(omega) included
-  if (a.verify) return run_verify(sc.output_file, spectral::VerifyRequest{}, false);
+  if (a.verify) return run_fitting_checks(sc.output_file);
   return 0;
 }
 
@@ -142,10 +142,12 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
     std::cout << fmt::format("{}: {} samples to t = {:.3f} s, {} retained modes, radiation {}, {} -> {}\n",
                              sc.name, rec.time.size(), res.last_good_time, td.modes,
                              name_of(sim.radiation, kRadiationNames), res.stats.describe(), sc.output_file);
-  if (report && ge.available)
+  if (report && ge.available) {
     std::cout << fmt::format(
         "global error against the exact propagator: {:.3g} of the peak tip displacement ({} sample times)\n",
         ge.max_relative, ge.times.size());
+    if (const auto w = global_error_warning(ge, sim.rtol, sim.atol, set.atol)) std::cerr << "warning: " << *w << "\n";
+  }
   if (!res.ok)
     throw NumericalError(res.message + " (last good time " + std::to_string(res.last_good_time) +
                          " s; the samples up to then are in " + sc.output_file + ")");
@@ -162,7 +164,9 @@ void register_simulate(CLI::App& app, std::vector<CommandRunner>& runners) {
       "override a scenario key (simulation.duration=600) or a model key (model.soil.shear_modulus=...)");
   cmd->add_option("-o,--output", args->output, "HDF5 output file (default output/<name>.h5)");
   cmd->add_flag("--csv", args->csv, "also write the time histories as CSV");
-  cmd->add_flag("--verify", args->verify, "run the spectral check (verify) on the output file at the end");
+  cmd->add_flag("--verify", args->verify,
+                "run the checks that fit the run (verify) on the output file at the end: spectral for a "
+                "release or a pulse, the wave check for a wave run, both where both apply");
   cmd->add_option("--external", args->external, "external sea-water level: strip | trefftz");
   cmd->add_option("--internal", args->internal, "contained-liquid level: strip | trefftz");
   ModelOptions::add_hydro_options(cmd, args->hydro);

@@ -84,6 +84,25 @@ const std::set<std::string>& scenario_schema() {
 }
 }  // namespace
 
+/// What initial.value is for each kind of release (README, "Time domain").
+std::string initial_value_meaning(InitialKind kind) {
+  switch (kind) {
+    case InitialKind::TipForce:
+      return "the static tip force released at t = 0, N";
+    case InitialKind::TipDisplacement:
+      return "the tip displacement released at t = 0, m";
+    case InitialKind::Mode:
+      return "the tip displacement of the coupled mode initial.mode, m";
+    case InitialKind::Sloshing:
+      return "the wall elevation of sloshing mode initial.mode, m";
+    case InitialKind::Heave:
+      return "the heave displacement released at t = 0, m";
+    case InitialKind::Rest:
+      break;
+  }
+  return "nothing (at rest)";
+}
+
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "(file)", path, "cannot be read: give an existing scenario file");
@@ -135,7 +154,18 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
 
   // [initial]
   s.initial.kind = r.enum_or("initial.kind", InitialKind::Rest, kInitialKindNames);
-  s.initial.value = r.number_or("initial.value", 0.0, Rule::Finite);
+  // A release needs its size: without it (or with 0) nothing moves and the run means nothing.
+  if (s.initial.kind != InitialKind::Rest) {
+    const std::string kind = "\"" + std::string(name_of(s.initial.kind, kInitialKindNames)) + "\"";
+    if (!r.has("initial.value"))
+      throw InputError(path, "initial.value", "(missing)",
+                       "required with initial.kind = " + kind + ": " + initial_value_meaning(s.initial.kind));
+    s.initial.value = r.number("initial.value", Rule::Finite);
+    if (s.initial.value == 0.0)
+      throw InputError(path, "initial.value", r.show_key("initial.value"),
+                       "must not be 0 with initial.kind = " + kind + " (nothing would move): give " +
+                           initial_value_meaning(s.initial.kind) + ", or initial.kind = \"rest\"");
+  }
   s.initial.mode = r.integer_or("initial.mode", 1, 1, 1000);
   if (s.initial.kind == InitialKind::Sloshing && s.initial.mode > s.model.discretisation.sloshing_modes)
     throw InputError(path, "initial.mode", std::to_string(s.initial.mode),

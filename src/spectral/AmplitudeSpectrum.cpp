@@ -25,7 +25,9 @@ struct FftwPlanDestroy {
   void operator()(fftw_plan_s* p) const { fftw_destroy_plan(p); }
 };
 
-std::vector<double> make_window(const std::string& name, std::size_t n) {
+}  // namespace
+
+std::vector<double> spectral_window(const std::string& name, std::size_t n) {
   std::vector<double> w(n, 1.0);
   if (name == "hann") {
     // Periodic ("DFT-even") Hann: its coherent gain is exactly 1/2 and a sinusoid on an integer number
@@ -37,8 +39,6 @@ std::vector<double> make_window(const std::string& name, std::size_t n) {
   return w;
 }
 
-}  // namespace
-
 Spectrum amplitude_spectrum(const std::vector<double>& x, double dt, const SpectrumOptions& options) {
   detail::check_record(x, dt, 2, "amplitude_spectrum");
   if (options.zero_padding < 1)
@@ -49,7 +49,7 @@ Spectrum amplitude_spectrum(const std::vector<double>& x, double dt, const Spect
   if (m > std::size_t(std::numeric_limits<int>::max()))
     throw InputError("amplitude_spectrum: record x zero_padding = " + std::to_string(m) +
                      " samples: must fit in an int (FFTW)");
-  const std::vector<double> w = make_window(options.window, n);
+  const std::vector<double> w = spectral_window(options.window, n);
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / double(n);
   const double window_sum = std::accumulate(w.begin(), w.end(), 0.0);
 

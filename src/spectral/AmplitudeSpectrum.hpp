@@ -45,6 +45,10 @@ struct Spectrum {
   double grid_spacing = 0.0;      ///< Hz, 1 / (M dt) = bin_width / zero_padding
 };
 
+/// The window w_n, n = 0..n-1, that amplitude_spectrum applies ("hann": periodic Hann; "rectangular": 1).
+/// Throws InputError for another name.
+std::vector<double> spectral_window(const std::string& name, std::size_t n);
+
 /// One-sided amplitude spectrum of x sampled at dt [s]. Throws InputError on bad input.
 Spectrum amplitude_spectrum(const std::vector<double>& x, double dt, const SpectrumOptions& options = {});
 

@@ -5,15 +5,19 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "core/ValueText.hpp"
 #include "spectral/LogDecrement.hpp"
 #include "spectral/MatrixPencil.hpp"
+#include "spectral/PeakAllowance.hpp"
 
 namespace monotower::spectral {
 namespace {
 
 constexpr std::size_t kMinSamples = 16;
+/// A record whose spread is below this fraction of its magnitude has not moved: rounding, not motion.
+constexpr double kStillRecord = 1e-12;
 
 /// dt of a uniform time axis; InputError when the spacing varies by more than 1e-6 relative.
 double uniform_step(const std::vector<double>& t) {
@@ -130,6 +134,12 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
     }
   }
 
+  // The pencil's modes as the FFT sees them: damped frequency, decay rate, amplitude (PeakAllowance).
+  std::vector<LobeMode> lobes;
+  for (const ModalEstimate& c : pencil)
+    lobes.push_back({c.frequency, std::max(c.damping_ratio, 0.0) * 2.0 * kPi * c.natural_frequency, c.amplitude});
+  const std::vector<double> window = spectral_window(o.spectrum.window, x.size());
+
   std::vector<bool> taken(direct.size(), false);
   for (const SpectralPeak& p : peaks) {  // by decreasing amplitude
     const std::size_t k = nearest_direct(direct, p.frequency);
@@ -139,23 +149,35 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
     m.amplitude = p.amplitude;
     m.fft_period = 1.0 / p.frequency;
     m.fft_relative = (m.fft_period - d.period) / d.period;
-    m.fft_bins = std::abs(p.frequency - 1.0 / d.period) / r.bin_width;
-    const ModalEstimate* e = nullptr;
-    for (const ModalEstimate& c : pencil)
-      if (!e || std::abs(c.frequency - p.frequency) < std::abs(e->frequency - p.frequency)) e = &c;
-    if (e && std::abs(e->frequency - p.frequency) <= r.bin_width) {
-      m.pencil_period = 1.0 / e->natural_frequency;
-      m.pencil_relative = (m.pencil_period - d.period) / d.period;
-      if (d.coupled > 0) m.pencil_coupled_relative = (m.pencil_period - d.coupled) / d.coupled;
-      m.damping_ratio = e->damping_ratio;
+    std::size_t e = pencil.size();
+    for (std::size_t c = 0; c < pencil.size(); ++c)
+      if (e == pencil.size() ||
+          std::abs(pencil[c].frequency - p.frequency) < std::abs(pencil[e].frequency - p.frequency))
+        e = c;
+    // The FFT peak of a damped mode lies at its damped frequency f sqrt(1 - zeta^2); the allowance widens
+    // with its lobe and the leakage of its neighbours (PeakAllowance.hpp). Without a pencil estimate: the
+    // undamped rule.
+    m.fft_allowed_bins = o.fft_bin_fraction;
+    double zeta = 0.0;
+    if (e < pencil.size()) {
+      const PeakAllowance a = fft_peak_allowance(window, r.dt, lobes, e, o.fft_bin_fraction);
+      if (std::abs(pencil[e].frequency - p.frequency) <= r.bin_width * std::max(1.0, a.allowed_bins)) {
+        m.pencil_period = 1.0 / pencil[e].natural_frequency;
+        m.pencil_relative = (m.pencil_period - d.period) / d.period;
+        if (d.coupled > 0) m.pencil_coupled_relative = (m.pencil_period - d.coupled) / d.coupled;
+        m.damping_ratio = pencil[e].damping_ratio;
+        m.fft_allowed_bins = a.allowed_bins;
+        zeta = std::clamp(m.damping_ratio, 0.0, 1.0);
+      }
     }
+    m.fft_bins = std::abs(p.frequency - std::sqrt(1.0 - zeta * zeta) / d.period) / r.bin_width;
     std::vector<std::string> why;
     if (taken[k]) why.push_back("a second peak nearest to " + d.label);
-    if (m.fft_bins > o.fft_bin_fraction)
+    if (m.fft_bins > m.fft_allowed_bins)
       why.push_back("FFT " + number_text(m.fft_bins, 6) + " bins off (allowed " +
-                    number_text(o.fft_bin_fraction, 6) + ")");
+                    number_text(m.fft_allowed_bins, 6) + ")");
     if (m.pencil_period == 0.0)
-      why.push_back("no high-resolution estimate within a bin");
+      why.push_back("no high-resolution estimate within its lobe");
     else if (std::abs(m.pencil_relative) > o.tolerance)
       why.push_back("high-res " + number_text(m.pencil_relative, 6) + " relative (allowed " +
                     number_text(o.tolerance, 6) + ")");
@@ -176,7 +198,16 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
     m.note = "expected, but no spectral peak above " + number_text(o.peak_threshold, 6) + " x the largest";
     r.modes.push_back(m);
   }
-  r.passed = r.failures() == 0;
+  // A check that has nothing to check is no pass: a record that never moved (a run that excited
+  // nothing), or one whose spectrum matched no mode while none was expected.
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  if (!(*hi - *lo > kStillRecord * std::max(std::abs(*lo), std::abs(*hi))))
+    r.note = "nothing moved: the record is constant (" + number_text(*lo, 6) +
+             ") over its " + number_text(r.record_length, 6) + " s";
+  else if (r.modes.empty())
+    r.note = "no mode matched: no spectral peak above " + number_text(o.peak_threshold, 6) +
+             " x the largest and no expected mode";
+  r.passed = r.failures() == 0 && r.note.empty();
   return r;
 }
 

@@ -10,24 +10,28 @@
 //         mode from the decay envelope; the amplitude spectrum.
 //
 // WHICH ESTIMATE FOR WHAT
-//   - FFT (AmplitudeSpectrum: Hann, 4x zero padding, Gaussian peak refinement): detection. Every peak
-//     above `peak_threshold` x the largest is a mode of the record, except the window's sidelobes (a peak
-//     within 10 bins of a larger one and below 5 % of it) and peaks below two bins; it is paired with the
-//     nearest direct period (in frequency) and must lie within `fft_bin_fraction` (a quarter) of a bin 1 /
-//     record of it.
-//   - Matrix pencil (MatrixPencil): the period and damping ratio of each detected mode; the period is the
-//     undamped one, 2 pi / |s| (the direct eigenperiods are undamped), and must agree with the direct
-//     period within `tolerance` (relative). The pencil estimate nearest to the FFT peak is used; none
-//     within one bin fails the mode.
+//   - FFT (AmplitudeSpectrum: Hann, 4x zero padding, Gaussian peak refinement): detection, and a coarse
+//     check of each period. Every peak above `peak_threshold` x the largest is a mode of the record,
+//     except the window's sidelobes (a peak within 10 bins of a larger one and below 5 % of it) and
+//     peaks below two bins; it is paired with the nearest direct period (in frequency) and must lie
+//     within its allowance of the direct mode's damped frequency f sqrt(1 - zeta^2) (zeta: the pencil's):
+//     `fft_bin_fraction` (a quarter) of a bin 1 / record for an undamped, isolated mode, widened by the
+//     lobe of a decaying mode and by the leakage of its neighbours (PeakAllowance.hpp derives it).
+//   - Matrix pencil (MatrixPencil): the verdict on the period and the damping ratio of each detected
+//     mode; the period is the undamped one, 2 pi / |s| (the direct eigenperiods are undamped), and must
+//     agree with the direct period within `tolerance` (relative). The pencil estimate nearest to the
+//     FFT peak is used; none within a bin (or the mode's allowance, if wider) fails the mode.
 //   - Logarithmic decrement (LogDecrement): the damping ratio of the dominant mode, a cross-check of the
 //     pencil's (meaningless when two modes of similar amplitude beat, e.g. Draugen's T_c1, T_c2).
 //   - An expected mode without a peak paired to it is a failure: a run that excites nothing cannot pass.
+//     Nor can a check with nothing in it: a constant record ("nothing moved") or a spectrum that matched
+//     no mode while none was expected fails as a whole (VerificationReport::note).
 //     Several peaks paired with one direct mode: the largest is that mode, the others fail (a peak the
 //     direct analysis does not explain).
 //
 // Errors: monotower::InputError for a record shorter than 16 samples, a non-uniform time axis, no direct
 // modes, an expected label that is not among the direct modes, or an option out of range. A record
-// with nothing in it (all samples equal) is not an error: every expected mode then fails.
+// with nothing in it (all samples equal) is not an error: the check fails (note "nothing moved").
 // =====================================================================================================
 #include <string>
 #include <vector>
@@ -46,7 +50,7 @@ struct DirectMode {
 
 struct VerificationOptions {
   double tolerance = 0.005;        ///< relative, on the high-resolution (pencil) period
-  double fft_bin_fraction = 0.25;  ///< the FFT period must lie within this fraction of a bin
+  double fft_bin_fraction = 0.25;  ///< undamped, isolated mode: the FFT within this fraction of a bin
   double peak_threshold = 0.01;    ///< relative to the largest spectral peak (sidelobes are dropped)
   SpectrumOptions spectrum;        ///< Hann, 4x zero padding
 };
@@ -58,7 +62,8 @@ struct ModeCheck {
   double fft_period = 0.0;               ///< s, 0: no peak
   double pencil_period = 0.0;            ///< s, undamped 2 pi / |s|; 0: no estimate
   double fft_relative = 0.0;             ///< (T_fft - T_direct) / T_direct
-  double fft_bins = 0.0;                 ///< |f_fft - f_direct| / bin
+  double fft_bins = 0.0;                 ///< |f_fft - f_direct sqrt(1 - zeta^2)| / bin
+  double fft_allowed_bins = 0.0;         ///< the FFT's allowance for this mode (PeakAllowance.hpp)
   double pencil_relative = 0.0;          ///< (T_pencil - T_direct) / T_direct
   double pencil_coupled_relative = 0.0;  ///< (T_pencil - T_coupled) / T_coupled, when coupled_period > 0
   double damping_ratio = 0.0;            ///< pencil
@@ -77,6 +82,7 @@ struct VerificationReport {
   double log_decrement_period = 0.0;    ///< s, damped period of the dominant mode from the extrema
   Spectrum spectrum;
   bool passed = false;
+  std::string note;  ///< why the record as a whole fails ("" otherwise): nothing moved, no mode matched
   int failures() const;
 };
 

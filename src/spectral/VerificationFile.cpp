@@ -150,7 +150,9 @@ void write_report(const std::string& path, const VerificationReport& r) {
   f.write("/verification/fft_relative_difference", column(r, &ModeCheck::fft_relative), "1",
           "(fft - direct) / direct");
   f.write("/verification/fft_bin_offset", column(r, &ModeCheck::fft_bins), "1",
-          "|f_fft - f_direct| / bin width (must be <= 0.25)");
+          "|f_fft - f_direct sqrt(1 - zeta^2)| / bin width (must be <= fft_allowed_bins)");
+  f.write("/verification/fft_allowed_bins", column(r, &ModeCheck::fft_allowed_bins), "1",
+          "the FFT's allowance: a quarter bin widened by the mode's decay and its neighbours' leakage");
   f.write("/verification/pencil_relative_difference", column(r, &ModeCheck::pencil_relative), "1",
           "(pencil - direct) / direct (must be within the tolerance)");
   f.write("/verification/damping_ratio", column(r, &ModeCheck::damping_ratio), "1", "matrix pencil zeta");
@@ -165,6 +167,7 @@ void write_report(const std::string& path, const VerificationReport& r) {
   f.attribute("/verification", "bin_width", r.bin_width);
   f.attribute("/verification", "log_decrement_damping", r.log_decrement_damping);
   f.attribute("/verification", "passed", r.passed ? "true" : "false");
+  f.attribute("/verification", "note", r.note);
   f.commit();
 }
 

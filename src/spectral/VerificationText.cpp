@@ -19,20 +19,22 @@ void print_verification(std::ostream& os, const std::string& file, const Verific
   os << fmt::format("monotower verify {}: /{} ({}), {:.2f} s at {:g} s, FFT bin {:.4e} Hz\n", file, r.channel,
                     r.units, r.record_length, r.dt, r.bin_width);
   os << fmt::format(
-      "reference /eigen/{}; high-resolution (matrix pencil) period within {:g} relative, FFT period within "
-      "a quarter bin\n\n",
+      "reference /eigen/{}; the verdict: high-resolution (matrix pencil) period within {:g} relative; the FFT "
+      "a coarse check within its allowance (a quarter bin, widened by the decay and the leakage of other "
+      "modes)\n\n",
       r.reference, r.tolerance);
-  os << fmt::format("  {:<5} {:<12} {:>12} {:>12} {:>10} {:>6} {:>12} {:>10} {:>10} {:>10}  {}\n", "mode",
-                    "kind", "T_direct[s]", "T_fft[s]", "fft diff", "bins", "T_pencil[s]", "pencil dif",
-                    "zeta", "amplitude", "result");
+  os << fmt::format("  {:<5} {:<12} {:>12} {:>12} {:>10} {:>6} {:>7} {:>12} {:>10} {:>10} {:>10}  {}\n",
+                    "mode", "kind", "T_direct[s]", "T_fft[s]", "fft diff", "bins", "allowed", "T_pencil[s]",
+                    "pencil dif", "zeta", "amplitude", "result");
   for (const ModeCheck& m : r.modes) {
     std::string result = m.passed ? "pass" : "FAIL";
     if (m.expected) result += " (expected)";
     if (!m.note.empty()) result += ": " + m.note;
-    os << fmt::format("  {:<5} {:<12} {:>12.6f} {:>12} {:>10} {:>6} {:>12} {:>10} {:>10} {:>10}  {}\n",
+    os << fmt::format("  {:<5} {:<12} {:>12.6f} {:>12} {:>10} {:>6} {:>7} {:>12} {:>10} {:>10} {:>10}  {}\n",
                       m.label, m.kind, m.direct_period, period_or_dash(m.fft_period),
                       diff_or_dash(m.fft_relative, m.found),
                       m.found ? fmt::format("{:.3f}", m.fft_bins) : std::string("-"),
+                      m.found ? fmt::format("{:.3f}", m.fft_allowed_bins) : std::string("-"),
                       period_or_dash(m.pencil_period), diff_or_dash(m.pencil_relative, m.pencil_period > 0),
                       m.pencil_period > 0 ? fmt::format("{:.2e}", m.damping_ratio) : std::string("-"),
                       m.found ? fmt::format("{:.3e}", m.amplitude) : std::string("-"), result);
@@ -52,8 +54,8 @@ void print_verification(std::ostream& os, const std::string& file, const Verific
                       r.log_decrement_damping, r.log_decrement_period);
   int expected = 0;
   for (const ModeCheck& m : r.modes) expected += m.expected ? 1 : 0;
-  os << fmt::format("\nverify: {} ({} modes, {} expected, {} failed)\n", r.passed ? "PASS" : "FAIL",
-                    r.modes.size(), expected, r.failures());
+  os << fmt::format("\nverify: {} ({} modes, {} expected, {} failed){}\n", r.passed ? "PASS" : "FAIL",
+                    r.modes.size(), expected, r.failures(), r.note.empty() ? "" : ": " + r.note);
 }
 
 std::string verification_json(const std::string& file, const VerificationReport& r) {
@@ -67,6 +69,7 @@ std::string verification_json(const std::string& file, const VerificationReport&
         .add("fft_period", m.fft_period)
         .add("fft_relative_difference", m.fft_relative)
         .add("fft_bin_offset", m.fft_bins)
+        .add("fft_allowed_bins", m.fft_allowed_bins)
         .add("pencil_period", m.pencil_period)
         .add("pencil_relative_difference", m.pencil_relative)
         .add("pencil_coupled_relative_difference", m.pencil_coupled_relative)
@@ -90,7 +93,8 @@ std::string verification_json(const std::string& file, const VerificationReport&
       .add("log_decrement_damping", r.log_decrement_damping)
       .add("log_decrement_period", r.log_decrement_period)
       .add("modes", modes)
-      .add("passed", r.passed);
+      .add("passed", r.passed)
+      .add("note", r.note);
   return o.str();
 }
 

@@ -1,5 +1,7 @@
 #include "timedomain/GlobalError.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -40,6 +42,26 @@ GlobalError measure_global_error(const LinearSystem& sys, const Eigen::VectorXd&
   const double emax = *std::max_element(g.error.begin(), g.error.end());
   g.max_relative = g.peak > 0 ? emax / g.peak : emax;
   return g;
+}
+
+std::optional<std::string> global_error_warning(const GlobalError& ge, double rtol, double atol_given,
+                                                double atol_effective) {
+  // A tolerance-controlled integrator keeps its global error within a modest multiple of rtol (README,
+  // "Tolerances": from 2 to 60 rtol between rtol 1e-6 and 1e-10 over 1000 s, with the derived atol);
+  // beyond 100 rtol the tolerance that rules is not rtol, and the one left is atol.
+  if (!ge.available || !(ge.max_relative > 100.0 * rtol)) return std::nullopt;
+  const std::string what =
+      atol_given > 0
+          ? fmt::format("simulation.atol = {:g} m (given in the scenario) limits it: remove the key (atol is "
+                        "then derived from rtol) or lower it",
+                        atol_given)
+          : fmt::format("atol (derived from rtol: {:.3g} m) does not bring it down: lower simulation.rtol or "
+                        "use simulation.integrator = \"exact\"",
+                        atol_effective);
+  return fmt::format(
+      "the global error against the exact propagator, {:.3g} of the peak tip displacement, exceeds 100 rtol "
+      "= {:.3g}; {}",
+      ge.max_relative, 100.0 * rtol, what);
 }
 
 }  // namespace monotower

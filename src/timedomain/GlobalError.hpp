@@ -3,6 +3,8 @@
 // integrated by the exact propagator, compared at a few sample times (issue 10: every LTI run stores it
 // as /solver/global_error). Cheap: one matrix exponential plus one matrix-vector product per sample.
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "timedomain/LinearIntegrator.hpp"
@@ -22,5 +24,10 @@ GlobalError measure_global_error(const LinearSystem& system, const Eigen::Vector
                                  const Eigen::VectorXd& v0, const IntegratorSettings& settings,
                                  const IntegrationResult& run, const Eigen::RowVectorXd& output_row,
                                  int count = 10);
+
+/// The warning for a run whose measured error exceeds 100 rtol (none otherwise): it names atol, the
+/// tolerance that then rules. atol_given: the scenario's simulation.atol (0: derived, atol_effective).
+std::optional<std::string> global_error_warning(const GlobalError& error, double rtol, double atol_given,
+                                                double atol_effective);
 
 }  // namespace monotower
