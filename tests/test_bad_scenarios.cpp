@@ -238,6 +238,31 @@ TEST_CASE("values that leave double precision or the output folder are refused",
   }
 }
 
+// Issue 18: a release without its size ran with 0 (nothing moved, exit 0, and verify said PASS).
+TEST_CASE("a release needs initial.value, and not 0", "[scenario][input]") {
+  const std::string base = base_scenario();
+  SECTION("tip_force without value") {
+    check_refused_early("no_value", replaced(base, "value = 1.0e6\n", ""),
+                        {"initial.value", "(missing)", "required", "tip_force", "N"});
+  }
+  SECTION("tip_force with value 0") {
+    check_refused_early("zero_value", replaced(base, "value = 1.0e6", "value = 0.0"),
+                        {"initial.value", "must not be 0", "rest"});
+  }
+  SECTION("a mode release without value") {
+    check_refused_early("no_mode_value",
+                        replaced(base, "kind = \"tip_force\"\nvalue = 1.0e6\n", "kind = \"mode\"\nmode = 2\n"),
+                        {"initial.value", "(missing)", "\"mode\"", "m"});
+  }
+  SECTION("at rest, no value is needed") {
+    const fs::path p = write_scenario("rest_no_value",
+                                      replaced(base, "kind = \"tip_force\"\nvalue = 1.0e6\n", "kind = \"rest\"\n"));
+    const cli_run::Run r = cli_run::run("simulate", p);
+    INFO(r.out << r.err);
+    CHECK(r.code == 0);
+  }
+}
+
 TEST_CASE("[verify] labels and channels are checked before the run", "[scenario][input]") {
   const std::string base = base_scenario();
   SECTION("a label that is no mode label") {

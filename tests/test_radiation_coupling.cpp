@@ -17,6 +17,7 @@
 #include "statespace/IntegratorChoice.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "support/ScenarioRun.hpp"
+#include "timedomain/GlobalError.hpp"
 #include "timedomain/LinearIntegrator.hpp"
 
 using namespace monotower;
@@ -153,6 +154,44 @@ TEST_CASE("derived atol: the global error falls with rtol for BDF, Adams and IDA
     }
     CHECK(previous < 1e-6);
   }
+}
+
+// Issue 18: an atol pinned at 1e-10 m rules the error whatever rtol says (a 200-s frozen Draugen decay at
+// rtol 1e-10: 1.7e-4 of the peak tip, the run's own measurement against the exact propagator, with the
+// pinned atol, 1.1e-8 with the derived one); a run whose measured error exceeds 100 rtol warns, naming
+// atol. Reference: the exact propagator (timedomain/GlobalError), independent of CVODE.
+TEST_CASE("a pinned atol that rules the error is named by the warning; the derived one is far below it",
+          "[draugen][tolerances]") {
+  auto rp = prepare({"simulation.radiation=\"frozen\"", "simulation.duration=200", "simulation.rtol=1e-10"});
+  Run& r = *rp;
+  double error[2] = {0, 0};
+  for (int pinned = 0; pinned < 2; ++pinned) {
+    SimulationSettings sim = r.sc.simulation;
+    sim.atol = pinned ? 1e-10 : 0.0;
+    const IntegratorSettings set = integrator_settings(sim, r.td);
+    const IntegrationResult res = integrate(r.td.system, r.td.q0, r.td.v0, set);
+    REQUIRE(res.ok);
+    const GlobalError ge = measure_global_error(r.td.system, r.td.q0, r.td.v0, set, res, r.td.tip_displacement);
+    REQUIRE(ge.available);
+    error[pinned] = ge.max_relative;
+    const auto warning = global_error_warning(ge, sim.rtol, sim.atol, set.atol);
+    std::printf("200-s frozen decay, BDF rtol 1e-10, atol %s: global error %.3g of the peak%s%s\n",
+                pinned ? "1e-10 (pinned)" : "derived", ge.max_relative, warning ? "; warning: " : "",
+                warning ? warning->c_str() : "");
+    if (pinned) {
+      CHECK(ge.max_relative > 100 * sim.rtol);
+      REQUIRE(warning);
+      CHECK(warning->find("simulation.atol = 1e-10") != std::string::npos);
+    } else if (warning) {
+      CHECK(warning->find("derived") != std::string::npos);
+    }
+  }
+  CHECK(error[0] < error[1] / 100);  // the derived atol: at least 100x closer to the exact solution
+  // Below 100 rtol: no warning.
+  GlobalError small;
+  small.available = true;
+  small.max_relative = 50 * 1e-10;
+  CHECK_FALSE(global_error_warning(small, 1e-10, 1e-10, 1e-10));
 }
 
 // CVODE BDF, CVODE Adams and IDA on the same 100-s frozen run agree within 1e-6 (issue 4), each

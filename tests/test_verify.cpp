@@ -50,6 +50,18 @@ std::vector<double> sum_of_cosines(const std::vector<double>& t, const std::vect
       x[i] += amplitudes[k] * std::cos(2 * kPi * t[i] / periods[k] + 0.3);
   return x;
 }
+/// sum_k A_k exp(-zeta_k omega_k t) cos(omega_k sqrt(1 - zeta_k^2) t + phase), omega_k = 2 pi / T_k (undamped).
+std::vector<double> damped_modes(const std::vector<double>& t, const std::vector<double>& periods,
+                                 const std::vector<double>& zetas, const std::vector<double>& amplitudes,
+                                 double phase) {
+  std::vector<double> x(t.size(), 0.0);
+  for (std::size_t k = 0; k < periods.size(); ++k) {
+    const double w = 2 * kPi / periods[k], wd = w * std::sqrt(1 - zetas[k] * zetas[k]);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      x[i] += amplitudes[k] * std::exp(-zetas[k] * w * t[i]) * std::cos(wd * t[i] + phase);
+  }
+  return x;
+}
 const ModeCheck* find_mode(const VerificationReport& r, const std::string& label) {
   for (const ModeCheck& m : r.modes)
     if (m.label == label) return &m;
@@ -220,6 +232,83 @@ TEST_CASE("verify_record: a wrong direct period or an unexplained peak fails", "
   }
 }
 
+// Reference: closed form, two damped modes as in the monopile campaign's sample 0 (issue 18: its 300-s
+// record, structural damping 1.87 %, failed "FFT 0.339818 bins off (allowed 0.25)" on the weak sloshing
+// mode T_c1 although its pencil period was within 6.8e-7): T = 2.616708 s (zeta 0.0193, 98.1 mm) and
+// T = 3.033907 s (zeta 0.0188, 1.58 mm), both released in phase (the least-squares fit of these two modes
+// to that record: residual 3.6e-4 of the peak), 300 s at 0.05 s; exact direct periods. The weak, damped mode
+// is pulled off its frequency by the strong one's leakage (the old quarter-bin rule rejects it); with
+// the allowance derived from the record (PeakAllowance.hpp) both pass, the pencil within 1e-5 of the
+// true periods (its accuracy on a noise-free record, tests/test_spectral.cpp); and direct periods 1 % off
+// (a wrong eigen-analysis) still fail both modes: the pencil 1e-2 off (tolerance 0.005) and the FFT
+// beyond its allowance.
+TEST_CASE("verify_record: a correct damped close pair passes, the same 1 % off fails", "[verify]") {
+  const std::vector<double> t = times(300.0, 0.05);
+  const std::vector<double> x =
+      damped_modes(t, {2.616708, 3.033907}, {0.0193, 0.0188}, {0.0981, 0.00158}, 0.0);
+  SECTION("exact direct periods pass") {
+    const VerificationReport r =
+        verify_record(t, x, {{"Tc1", 3.033907, "sloshing", 0}, {"Tc2", 2.616708, "structural", 0}},
+                      {"Tc1", "Tc2"});
+    CHECK(r.passed);
+    REQUIRE(r.modes.size() == 2);
+    for (const ModeCheck& m : r.modes) {
+      CAPTURE(m.label, m.fft_bins, m.fft_allowed_bins, m.pencil_relative, m.damping_ratio, m.note);
+      CHECK(m.passed);
+      CHECK(std::abs(m.pencil_relative) <= 1e-5);
+      CHECK(m.fft_bins <= m.fft_allowed_bins);
+    }
+    const ModeCheck* weak = find_mode(r, "Tc1");
+    REQUIRE(weak != nullptr);
+    CHECK(weak->fft_bins > 0.25);  // the case of the issue: the quarter-bin rule would fail it
+    CHECK(weak->damping_ratio == Approx(0.0188).epsilon(1e-3));
+  }
+  SECTION("direct periods 1 % off fail") {
+    const VerificationReport r = verify_record(
+        t, x, {{"Tc1", 3.033907 * 1.01, "sloshing", 0}, {"Tc2", 2.616708 * 1.01, "structural", 0}}, {});
+    CHECK_FALSE(r.passed);
+    REQUIRE(r.modes.size() == 2);
+    for (const ModeCheck& m : r.modes) {
+      CAPTURE(m.label, m.fft_bins, m.fft_allowed_bins, m.pencil_relative, m.note);
+      CHECK_FALSE(m.passed);
+      CHECK(std::abs(m.pencil_relative) == Approx(1.0 - 1.0 / 1.01).margin(1e-5));
+      CHECK(m.fft_bins > m.fft_allowed_bins);
+    }
+  }
+}
+
+// Reference: the rule of issue 18, "a check that matched no mode, or a run in which nothing moved, is a
+// failure with its reason": before, both printed "PASS (0 modes, 0 expected, 0 failed)".
+TEST_CASE("verify_record: nothing moved or no mode matched is a failure with its reason", "[verify]") {
+  const std::vector<double> t = times(300.0, 0.05);
+  const std::vector<DirectMode> direct = {{"Tc1", 4.2, "mixed", 0}};
+  SECTION("a record at rest, nothing expected") {
+    const VerificationReport r = verify_record(t, std::vector<double>(t.size(), 0.0), direct, {});
+    CHECK_FALSE(r.passed);
+    CHECK(r.modes.empty());
+    CHECK(r.note.find("nothing moved") != std::string::npos);
+  }
+  SECTION("a constant offset (a static deflection that never moves)") {
+    const VerificationReport r = verify_record(t, std::vector<double>(t.size(), 0.37), direct, {});
+    CHECK_FALSE(r.passed);
+    CHECK(r.note.find("nothing moved") != std::string::npos);
+  }
+  SECTION("a creep without an oscillation, nothing expected") {
+    std::vector<double> x(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) x[i] = 1.0 - std::exp(-t[i] / 100.0);
+    const VerificationReport r = verify_record(t, x, direct, {});
+    CAPTURE(r.modes.size());
+    CHECK_FALSE(r.passed);
+    CHECK(r.modes.empty());
+    CHECK(r.note.find("no mode matched") != std::string::npos);
+  }
+  SECTION("an oscillating record still passes") {
+    const VerificationReport r = verify_record(t, sum_of_cosines(t, {4.2}, {1.0}), direct, {});
+    CHECK(r.passed);
+    CHECK(r.note.empty());
+  }
+}
+
 // Reference: the frozen eigenperiods of the same run (banner). Draugen, 1200 s (issue 5: >= 1200 s, to
 // separate the mixed pair T_c1, T_c2, 0.018 Hz = 21 bins apart), released from a 1 MN tip force.
 TEST_CASE("verify: frozen Draugen free decay recovers T_c1, T_c2", "[verify][simulate]") {
@@ -320,6 +409,7 @@ TEST_CASE("verify: exit 1 when nothing is excited, 2 on bad input", "[verify][si
   INFO(v.output);
   CHECK(v.code == 1);
   CHECK(v.output.find("FAIL") != std::string::npos);
+  CHECK(v.output.find("nothing moved") != std::string::npos);  // issue 18: the reason, not only the modes
   CHECK(run("verify " + workspace().file("no-such-file.h5")).code == 2);
   const RunResult channel = run("verify " + file + " --channel tip/no_such_channel");
   INFO(channel.output);
@@ -369,3 +459,44 @@ TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping w
   }
   CHECK(damped == 2);  // both modes of the mixed pair radiate (zeta ~ 2e-3)
 }
+
+// Issue 18: `simulate --verify` ran the free-decay check on wave runs ("Tc1 ... FAIL: FFT 110.532 bins
+// off") although `verify --waves` passed them. It now runs the checks that fit the run (README, "Spectral
+// check"): the wave check on a wave run; both on a release in waves, the spectral one on the record less
+// its steady wave response (the free response of the linear system). References: the wave check's own
+// limits (0.5 %, 1 deg against the stored transfer function) and the direct periods in the file.
+// Draugen, T = 10 s, 400 s, strip excitation, modes above 0.5 s (the 10-s case of tests/test_waves.cpp).
+TEST_CASE("simulate --verify runs the checks that fit the run", "[verify][simulate][waves]") {
+  const std::string wave =
+      "simulate scenarios/draugen-regular-wave.toml --set simulation.duration=400 --set "
+      "waves.excitation=strip --set simulation.mode_cutoff_period=0.5 --verify";
+  SECTION("a wave run: the wave check") {
+    const std::string file = workspace().file("regular_wave.h5");
+    const RunResult r = run(wave + " -o " + file);
+    INFO(r.output);
+    CHECK(r.code == 0);
+    CHECK(r.output.find("a wave run: the wave check") != std::string::npos);
+    CHECK(r.output.find("verify --waves") != std::string::npos);
+    CHECK(r.output.find("monotower verify") == std::string::npos);  // no spectral table
+    CHECK(r.output.find("FAIL") == std::string::npos);
+    // verify without a choice does the same; --spectral asks for the spectral check explicitly.
+    const RunResult v = run("verify " + file);
+    INFO(v.output);
+    CHECK(v.code == 0);
+    CHECK(v.output.find("a wave run: the wave check") != std::string::npos);
+  }
+  SECTION("a release in waves: both checks") {
+    const std::string file = workspace().file("regular_wave_release.h5");
+    const RunResult r =
+        run(wave + " --set initial.kind=tip_displacement --set initial.value=0.01 -o " + file);
+    INFO(r.output);
+    CHECK(r.code == 0);
+    CHECK(r.output.find("the spectral and the wave check") != std::string::npos);
+    CHECK(r.output.find("steady wave response") != std::string::npos);
+    CHECK(r.output.find("verify: spectral check PASS, wave check PASS") != std::string::npos);
+    const Hdf5Reader f(file);
+    CHECK(f.attribute_string("/verification", "passed") == "true");
+    CHECK(f.read_strings("/verification/label").size() >= 1);  // the release shows its modes
+  }
+}
+

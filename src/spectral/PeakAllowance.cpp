@@ -45,20 +45,28 @@ PeakAllowance fft_peak_allowance(const std::vector<double>& window, double dt,
     return a;
   }
   a.width_ratio = std::sqrt(kappa0 / kappa);
-  // I'(f_k) of the other modes and of every mirror image, per bin; the own lobe's |G_k''(0)| per bin^2.
-  auto interference = [&](double f) {
-    std::complex<double> sum = 0.0;
-    for (std::size_t j = 0; j < modes.size(); ++j) {
-      const double sj = std::max(modes[j].decay, 0.0);
-      if (j != k) sum += modes[j].amplitude * lobe(window, dt, sj, f - modes[j].frequency);
-      sum += modes[j].amplitude * lobe(window, dt, sj, f + modes[j].frequency);
+  // The record's spectrum near f_k is S = A_k L(nu) + sum_j I_j(nu), L = G(sigma_k, nu), nu = f - f_k; the
+  // peak of |S|^2 = A_k^2 |L|^2 + 2 A_k Re(conj(L) I) + |I|^2 moves from nu = 0 to where its slope vanishes:
+  //   |nu| <= (A_k sum_j |d(conj(L) I_j)/dnu| + |I| |I'|) / (A_k^2 kappa |L|^2)   (first order in I),
+  // each I_j at the worst relative phase (the derivative of conj(L) I_j holds the phase rotation of both
+  // lobes, which is what pulls a weak peak most). Derivatives by central differences over +-h bins.
+  const double hz = h * bin;
+  const std::complex<double> own_up = lobe(window, dt, sigma, hz), own_down = lobe(window, dt, sigma, -hz);
+  const double top = std::abs(lobe(window, dt, sigma, 0.0));
+  double cross = 0.0, size = 0.0, slope = 0.0;
+  for (std::size_t j = 0; j < modes.size(); ++j) {
+    const double sj = std::max(modes[j].decay, 0.0), aj = modes[j].amplitude;
+    for (const double image : {-1.0, 1.0}) {  // the mode at +f_j (not for j = k) and its mirror at -f_j
+      if (j == k && image < 0) continue;
+      const double at = m.frequency + image * modes[j].frequency;
+      const std::complex<double> i_up = aj * lobe(window, dt, sj, at + hz),
+                                 i_down = aj * lobe(window, dt, sj, at - hz);
+      cross += std::abs(std::conj(own_up) * i_up - std::conj(own_down) * i_down) / (2.0 * h);
+      size += std::abs(aj * lobe(window, dt, sj, at));
+      slope += std::abs(i_up - i_down) / (2.0 * h);
     }
-    return sum;
-  };
-  const std::complex<double> slope =
-      (interference(m.frequency + h * bin) - interference(m.frequency - h * bin)) / (2.0 * h);
-  const double own_curvature = m.amplitude * kappa * std::abs(lobe(window, dt, sigma, 0.0));
-  a.leakage_bins = std::abs(slope) / own_curvature;
+  }
+  a.leakage_bins = (m.amplitude * cross + size * slope) / (m.amplitude * m.amplitude * kappa * top * top);
   a.allowed_bins = fraction * a.width_ratio + a.leakage_bins;
   return a;
 }

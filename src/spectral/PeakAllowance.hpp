@@ -17,13 +17,16 @@
 //           the quarter-bin rule was set for on undamped records) scales with that width: an undamped
 //           record keeps the quarter bin (r = 1); a mode that decays over a few tenths of the record has a
 //           lobe several bins wide and its peak is that much less sharply located;
-//   delta_k the first-order shift of the peak that the other modes (and the mirror image of every mode
-//           at -f_j) can cause at the worst phase: the record's spectrum near f_k is
-//           A_k |G(sigma_k, f - f_k)| + I(f), I = sum_{j != k} A_j G(sigma_j, f - f_j) (+ mirrors); the
-//           peak moves where the slope of the sum vanishes, by |nu| <= |I'(f_k)| / (A_k |G_k''(0)|) to
-//           first order in I. A weak, damped mode beside a strong one (the monopile's sloshing mode T_c1
-//           beside T_c2, both at zeta ~ 0.02 over 300 s) is pulled by a good part of a bin; the matrix
-//           pencil, which fits every mode at once, is not.
+//   delta_k the shift of the peak that the other modes (and the mirror image of every mode at -f_j) can
+//           cause at the worst phase: the record's spectrum near f_k is S = A_k L(nu) + I(nu),
+//           L = G(sigma_k, nu), nu = f - f_k, I = sum_j A_j G(sigma_j, f - f_j) (+ the mirrors); the peak of
+//           |S|^2 = A_k^2 |L|^2 + 2 A_k Re(conj(L) I) + |I|^2 moves to where its slope vanishes, by
+//             |nu| <= (A_k sum_j |d(conj(L) I_j)/dnu| + |I| |I'|) / (A_k^2 kappa_k |L(0)|^2)
+//           to first order in I. The phase rotation of the two lobes (their windows weight different
+//           parts of the record) is what pulls a weak, damped mode beside a strong one most: the
+//           monopile's sloshing mode T_c1 (2.5 % of T_c2 at t = 0, both at zeta ~ 0.019 over 300 s) sits
+//           0.36 bin off, 0.33 of it from this bound, while the pencil, which fits every mode at once,
+//           has its period to 7e-7.
 // So the FFT stays a coarse, independent check of each period (a mode 1 % off in a 300-s record is many
 // allowances away), and the verdict on the period rests on the pencil (Verification.hpp).
 // =====================================================================================================

@@ -58,14 +58,16 @@ std::size_t nearest_direct(const std::vector<DirectMode>& direct, double f) {
 /// 5 %. Also dropped: peaks below two bins, which no record resolves from the removed mean.
 std::vector<SpectralPeak> without_sidelobes(const std::vector<SpectralPeak>& peaks, double bin) {
   constexpr double kSidelobeBins = 10.0, kSidelobeLevel = 0.05;
-  std::vector<SpectralPeak> kept;
+  // The peaks below two bins are no modes, but their sidelobes are sidelobes (a slow drift, a creep).
+  std::vector<SpectralPeak> larger, kept;
   for (const SpectralPeak& p : peaks) {
-    if (p.frequency < 2.0 * bin) continue;
-    const bool sidelobe = std::any_of(kept.begin(), kept.end(), [&](const SpectralPeak& big) {
+    const bool sidelobe = std::any_of(larger.begin(), larger.end(), [&](const SpectralPeak& big) {
       return std::abs(p.frequency - big.frequency) <= kSidelobeBins * bin &&
              p.amplitude < kSidelobeLevel * big.amplitude;
     });
-    if (!sidelobe) kept.push_back(p);
+    if (sidelobe) continue;
+    larger.push_back(p);
+    if (p.frequency >= 2.0 * bin) kept.push_back(p);
   }
   return kept;
 }

@@ -2,10 +2,13 @@
 #include "spectral/VerificationFile.hpp"
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 
 #include "core/Errors.hpp"
+#include "core/ValueText.hpp"
 #include "output/Hdf5File.hpp"
+#include "spectral/WaveCheck.hpp"
 
 namespace monotower::spectral {
 namespace {
@@ -31,12 +34,40 @@ std::size_t frozen_label_number(const std::string& path, const std::string& labe
 
 struct FileInput {
   std::vector<double> time, record;
-  std::string units, reference;
+  std::string units, reference, preprocessing;
   std::vector<DirectMode> direct;
   std::vector<std::string> expected;
   double tolerance = 0.005;
   std::string channel;
 };
+
+// A release in waves: the record less the channel's steady wave response Re sum_j H_j c_j e^{-i omega_j t},
+// from the end of the ramp on. For the linear system integrated (H is its transfer function) that is the
+// free response to the release and to the ramp's start, a sum of its damped modes: the spectral check reads
+// it as a free decay, and the wave check (WaveCheck.hpp) reads the forced part.
+void remove_wave_response(const Hdf5Reader& f, const std::string& path, FileInput& in) {
+  std::string name = in.channel;
+  for (char& c : name)
+    if (c == '/') c = '_';
+  const std::string tf = "/wave/transfer_function/" + name;
+  if (!f.exists(tf))
+    throw InputError(path, "--channel", in.channel,
+                     "a wave run: the spectral check removes the channel's wave response, and the file has "
+                     "no transfer function for it (tip/displacement, heave/displacement)");
+  const std::vector<double> omega = f.read("/wave/components/omega");
+  const std::vector<std::complex<double>> c = read_complex_rows(f, "/wave/components/amplitude");
+  const std::vector<std::complex<double>> h = read_complex_rows(f, tf);
+  const double ramp = f.attribute_double("/wave/elevation", "ramp");
+  std::size_t first = 0;
+  while (first < in.time.size() && in.time[first] < ramp) ++first;
+  for (std::size_t i = first; i < in.time.size(); ++i)
+    for (std::size_t j = 0; j < omega.size() && j < c.size() && j < h.size(); ++j)
+      in.record[i] -= std::real(h[j] * c[j] * std::exp(std::complex<double>(0.0, -omega[j] * in.time[i])));
+  in.time.erase(in.time.begin(), in.time.begin() + std::ptrdiff_t(first));
+  in.record.erase(in.record.begin(), in.record.begin() + std::ptrdiff_t(first));
+  in.preprocessing = "the steady wave response (/wave/transfer_function/" + name + ") removed, from t = " +
+                     number_text(ramp, 6) + " s (the end of the ramp)";
+}
 
 FileInput read_input(const std::string& path, const VerifyRequest& rq) {
   if (!std::filesystem::exists(path))
@@ -69,6 +100,7 @@ FileInput read_input(const std::string& path, const VerifyRequest& rq) {
                            std::to_string(i),
                        "every sample must be finite (a diverged run or a damaged file)");
   in.units = f.exists("/" + in.channel) ? f.units("/" + in.channel) : "";
+  if (f.exists("/wave/elevation")) remove_wave_response(f, path, in);
 
   // Expected modes: the scenario's apply to the scenario's channel; --expect replaces them.
   if (rq.expect_given)
@@ -168,6 +200,7 @@ void write_report(const std::string& path, const VerificationReport& r) {
   f.attribute("/verification", "log_decrement_damping", r.log_decrement_damping);
   f.attribute("/verification", "passed", r.passed ? "true" : "false");
   f.attribute("/verification", "note", r.note);
+  f.attribute("/verification", "preprocessing", r.preprocessing);
   f.commit();
 }
 
@@ -190,6 +223,7 @@ VerificationReport verify_file(const std::string& path, const VerifyRequest& rq)
   r.channel = in.channel;
   r.reference = in.reference;
   r.units = in.units;
+  r.preprocessing = in.preprocessing;
   if (rq.write) write_report(path, r);
   return r;
 }

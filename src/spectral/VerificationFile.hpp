@@ -12,6 +12,10 @@
 //         kinds from /eigen/coupled_kinds; the expected modes and the tolerance from
 //         /verification/expected_modes (attributes `channel`, `tolerance`), written by simulate from
 //         the scenario's [verify] table.
+//         A wave run (/wave/elevation; a release in waves): the channel's steady wave response
+//         Re sum_j H_j c_j e^{-i omega_j t} (/wave/transfer_function/<channel>, /wave/components) is removed
+//         and the record starts at the end of the ramp: what is left is the free response of the linear
+//         system, which the check reads as a free decay (attribute `preprocessing`).
 // WRITES  /spectrum/frequency (Hz), /spectrum/amplitude (units of the channel) and /verification/...
 //         (one dataset per report column), by Hdf5File::Mode::Amend: a copy renamed over the file,
 //         every other dataset unchanged.

@@ -18,6 +18,7 @@ std::string diff_or_dash(double d, bool have) { return have ? fmt::format("{:+.2
 void print_verification(std::ostream& os, const std::string& file, const VerificationReport& r) {
   os << fmt::format("monotower verify {}: /{} ({}), {:.2f} s at {:g} s, FFT bin {:.4e} Hz\n", file, r.channel,
                     r.units, r.record_length, r.dt, r.bin_width);
+  if (!r.preprocessing.empty()) os << "record: " << r.preprocessing << "\n";
   os << fmt::format(
       "reference /eigen/{}; the verdict: high-resolution (matrix pencil) period within {:g} relative; the FFT "
       "a coarse check within its allowance (a quarter bin, widened by the decay and the leakage of other "
@@ -85,6 +86,7 @@ std::string verification_json(const std::string& file, const VerificationReport&
   o.add("file", file)
       .add("channel", r.channel)
       .add("units", r.units)
+      .add("preprocessing", r.preprocessing)
       .add("reference", "/eigen/" + r.reference)
       .add("tolerance", r.tolerance)
       .add("record_length", r.record_length)

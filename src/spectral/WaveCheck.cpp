@@ -16,13 +16,6 @@ namespace monotower::spectral {
 namespace {
 using cd = std::complex<double>;
 
-std::vector<cd> complex_rows(const Hdf5Reader& f, const std::string& name) {
-  const Eigen::MatrixXd m = f.read_matrix(name);
-  std::vector<cd> v;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) v.emplace_back(m(i, 0), m.cols() > 1 ? m(i, 1) : 0.0);
-  return v;
-}
-
 struct FftwFree {
   void operator()(void* p) const { fftw_free(p); }
 };
@@ -169,6 +162,13 @@ void check_irregular(WaveCheckReport& rep, const std::vector<double>& t, const s
 }
 }  // namespace
 
+std::vector<cd> read_complex_rows(const Hdf5Reader& f, const std::string& name) {
+  const Eigen::MatrixXd m = f.read_matrix(name);
+  std::vector<cd> v;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) v.emplace_back(m(i, 0), m.cols() > 1 ? m(i, 1) : 0.0);
+  return v;
+}
+
 bool WaveCheckReport::passed() const {
   return std::all_of(rows.begin(), rows.end(), [](const WaveCheckRow& r) { return r.passed; }) &&
          !rows.empty();
@@ -183,11 +183,11 @@ WaveCheckReport check_waves(const std::string& path) {
   rep.kind = f.attribute_string("/wave/elevation", "kind");
   const std::vector<double> t = f.read("/time");
   const std::vector<double> om = f.read("/wave/components/omega");
-  const std::vector<cd> c = complex_rows(f, "/wave/components/amplitude");
+  const std::vector<cd> c = read_complex_rows(f, "/wave/components/amplitude");
   const double ramp = f.attribute_double("/wave/elevation", "ramp");
   std::vector<std::pair<std::string, std::string>> channels = {{"tip_displacement", "/tip/displacement"}};
   // Heave only where the run moves in heave (the transfer function is zero on rigid soil).
-  const std::vector<cd> hh = complex_rows(f, "/wave/transfer_function/heave_displacement");
+  const std::vector<cd> hh = read_complex_rows(f, "/wave/transfer_function/heave_displacement");
   if (std::any_of(hh.begin(), hh.end(), [](cd v) { return std::abs(v) > 0; }))
     channels.push_back({"heave_displacement", "/heave/displacement"});
   // The base loads from the soil reactions (/loads, elastic soil) against their transfer functions.
@@ -197,7 +197,7 @@ WaveCheckReport check_waves(const std::string& path) {
   }
   for (const auto& [name, dataset] : channels) {
     const std::vector<double> y = f.read(dataset);
-    const std::vector<cd> h = complex_rows(f, "/wave/transfer_function/" + name);
+    const std::vector<cd> h = read_complex_rows(f, "/wave/transfer_function/" + name);
     if (rep.kind == "regular")
       check_regular(path, rep, t, om[0], c[0], name, y, h[0]);
     else

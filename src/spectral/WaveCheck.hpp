@@ -14,8 +14,13 @@
 //   band's Welch bins: the chi-square scatter of an averaged periodogram) plus half the variance share
 //   of the lines within 2 bins of the band edges (Hann leakage).
 // =====================================================================================================
+#include <complex>
 #include <string>
 #include <vector>
+
+namespace monotower {
+class Hdf5Reader;
+}
 
 namespace monotower::spectral {
 
@@ -32,6 +37,9 @@ struct WaveCheckReport {
   std::vector<std::string> notes;
   bool passed() const;
 };
+
+/// A complex column pair [Re, Im] of the file (the components' amplitudes c_j, a transfer function H_j).
+std::vector<std::complex<double>> read_complex_rows(const Hdf5Reader& file, const std::string& name);
 
 /// Throws InputError (exit 2) when the file is not a wave run.
 WaveCheckReport check_waves(const std::string& path);
