@@ -239,7 +239,7 @@ TEST_CASE("values that leave double precision or the output folder are refused",
 }
 
 // Issue 18: a release without its size ran with 0 (nothing moved, exit 0, and verify said PASS).
-TEST_CASE("a release needs initial.value, and not 0", "[scenario][input]") {
+TEST_CASE("a release needs initial.value and not 0", "[scenario][input]") {
   const std::string base = base_scenario();
   SECTION("tip_force without value") {
     check_refused_early("no_value", replaced(base, "value = 1.0e6\n", ""),
