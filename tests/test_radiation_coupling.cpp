@@ -160,7 +160,7 @@ TEST_CASE("derived atol: the global error falls with rtol for BDF, Adams and IDA
 // rtol 1e-10: 1.7e-4 of the peak tip, the run's own measurement against the exact propagator, with the
 // pinned atol, 1.1e-8 with the derived one); a run whose measured error exceeds 100 rtol warns, naming
 // atol. Reference: the exact propagator (timedomain/GlobalError), independent of CVODE.
-TEST_CASE("a pinned atol that rules the error is named by the warning; the derived one is far below it",
+TEST_CASE("a pinned atol that rules the error is named by the warning and the derived one is far below it",
           "[draugen][tolerances]") {
   auto rp = prepare({"simulation.radiation=\"frozen\"", "simulation.duration=200", "simulation.rtol=1e-10"});
   Run& r = *rp;
