@@ -41,7 +41,10 @@ void add_wave_force(TimeDomainModel& td, std::shared_ptr<const waves::WaveHistor
       td.system.u.push_back(LoadSignal::uniform_samples(
           0.0, modal->dt, std::vector<double>(row.data(), row.data() + row.size())));
     } else {
-      td.system.u.push_back([modal, k](double t) { return modal->at(k, t); });
+      // Its largest sample bounds it (the C1 cubic overshoots a sampled sinusoid by ~(w dt)^2 / 8 only):
+      // the scale of the derived atol (statespace/IntegratorChoice; |u(0)| is 0 under the ramp).
+      td.system.u.push_back(LoadSignal::general([modal, k](double t) { return modal->at(k, t); },
+                                                modal->force.row(k).cwiseAbs().maxCoeff()));
     }
   }
 }

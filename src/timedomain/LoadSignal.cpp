@@ -105,7 +105,7 @@ void LoadSignal::append_breaks(std::vector<double>& out) const {
 }
 
 double LoadSignal::peak() const {
-  if (!exact_) return std::abs(general_(0.0));
+  if (!exact_) return general_bound_ >= 0 ? general_bound_ : std::abs(general_(0.0));
   double peak = 0;
   if (samples_)
     for (double v : *samples_) peak = std::max(peak, std::abs(v));

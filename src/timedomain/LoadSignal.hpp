@@ -31,6 +31,13 @@ class LoadSignal {
   template <class F, class = std::enable_if_t<!std::is_same_v<std::decay_t<F>, LoadSignal>>,
             class = decltype(double(std::declval<const F&>()(0.0)))>
   LoadSignal(F f) : general_(std::function<double(double)>(f)) {}  // NOLINT: implicit, so {lambda} works
+  /// A general load with a known bound of |u| (e.g. an interpolated record: the largest |sample|), which
+  /// peak() returns: the derived atol scales each coordinate with it (statespace/IntegratorChoice).
+  static LoadSignal general(std::function<double(double)> f, double bound) {
+    LoadSignal s(std::move(f));
+    s.general_bound_ = bound;
+    return s;
+  }
 
   /// Exact pieces (sorted, non-overlapping; checked); omega in rad/s shared by every piece.
   static LoadSignal pieces(std::vector<LoadPiece> pieces, double omega = 0.0);
@@ -51,7 +58,8 @@ class LoadSignal {
   bool piece_at(double t, LoadPiece& out) const;
   /// The piece boundaries of a piecewise (not uniform) exact signal, appended to `out`.
   void append_breaks(std::vector<double>& out) const;
-  /// An upper bound of |u| over its pieces (|a| + |b| span + |c| + |d|); a general load: |u(0)|.
+  /// An upper bound of |u| over its pieces (|a| + |b| span + |c| + |d|); a general load: its stated bound,
+  /// else |u(0)|.
   double peak() const;
   /// The uniform grid of a uniform_samples signal: its boundaries are t0 + i dt, i = 0..count-1.
   struct Grid {
@@ -64,6 +72,7 @@ class LoadSignal {
 
  private:
   std::function<double(double)> general_;
+  double general_bound_ = -1;  // < 0: not stated
   bool exact_ = false;
   double omega_ = 0;
   std::shared_ptr<const std::vector<LoadPiece>> pieces_;  // shared: copies of a signal are cheap
