@@ -250,13 +250,14 @@ TEST_CASE("a release needs initial.value and not 0", "[scenario][input]") {
                         {"initial.value", "must not be 0", "rest"});
   }
   SECTION("a mode release without value") {
-    check_refused_early("no_mode_value",
-                        replaced(base, "kind = \"tip_force\"\nvalue = 1.0e6\n", "kind = \"mode\"\nmode = 2\n"),
-                        {"initial.value", "(missing)", "\"mode\"", "m"});
+    check_refused_early(
+        "no_mode_value",
+        replaced(base, "kind = \"tip_force\"\nvalue = 1.0e6\n", "kind = \"mode\"\nmode = 2\n"),
+        {"initial.value", "(missing)", "\"mode\"", "m"});
   }
   SECTION("at rest, no value is needed") {
-    const fs::path p = write_scenario("rest_no_value",
-                                      replaced(base, "kind = \"tip_force\"\nvalue = 1.0e6\n", "kind = \"rest\"\n"));
+    const fs::path p = write_scenario(
+        "rest_no_value", replaced(base, "kind = \"tip_force\"\nvalue = 1.0e6\n", "kind = \"rest\"\n"));
     const cli_run::Run r = cli_run::run("simulate", p);
     INFO(r.out << r.err);
     CHECK(r.code == 0);

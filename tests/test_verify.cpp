@@ -247,9 +247,8 @@ TEST_CASE("verify_record: a correct damped close pair passes, the same 1 % off f
   const std::vector<double> x =
       damped_modes(t, {2.616708, 3.033907}, {0.0193, 0.0188}, {0.0981, 0.00158}, 0.0);
   SECTION("exact direct periods pass") {
-    const VerificationReport r =
-        verify_record(t, x, {{"Tc1", 3.033907, "sloshing", 0}, {"Tc2", 2.616708, "structural", 0}},
-                      {"Tc1", "Tc2"});
+    const VerificationReport r = verify_record(
+        t, x, {{"Tc1", 3.033907, "sloshing", 0}, {"Tc2", 2.616708, "structural", 0}}, {"Tc1", "Tc2"});
     CHECK(r.passed);
     REQUIRE(r.modes.size() == 2);
     for (const ModeCheck& m : r.modes) {
@@ -499,4 +498,3 @@ TEST_CASE("simulate --verify runs the checks that fit the run", "[verify][simula
     CHECK(f.read_strings("/verification/label").size() >= 1);  // the release shows its modes
   }
 }
-

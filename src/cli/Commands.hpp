@@ -8,7 +8,7 @@ namespace monotower {
 namespace spectral {
 struct VerifyRequest;
 struct RunChecks;
-}
+}  // namespace spectral
 struct Scenario;
 enum class HydroLevel;
 class HydroDatabase;

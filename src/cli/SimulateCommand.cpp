@@ -146,7 +146,8 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
     std::cout << fmt::format(
         "global error against the exact propagator: {:.3g} of the peak tip displacement ({} sample times)\n",
         ge.max_relative, ge.times.size());
-    if (const auto w = global_error_warning(ge, sim.rtol, sim.atol, set.atol)) std::cerr << "warning: " << *w << "\n";
+    if (const auto w = global_error_warning(ge, sim.rtol, sim.atol, set.atol))
+      std::cerr << "warning: " << *w << "\n";
   }
   if (!res.ok)
     throw NumericalError(res.message + " (last good time " + std::to_string(res.last_good_time) +

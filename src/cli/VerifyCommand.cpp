@@ -56,12 +56,13 @@ int run_verify(const std::string& file, const spectral::RunChecks& checks,
   }
   if (checks.waves) print_wave_check(file, v.waves);
   if (checks.spectral && checks.waves && !json)
-    std::cout << fmt::format("verify: spectral check {}, wave check {}\n", v.spectral.passed ? "PASS" : "FAIL",
-                             v.waves.passed() ? "PASS" : "FAIL");
+    std::cout << fmt::format("verify: spectral check {}, wave check {}\n",
+                             v.spectral.passed ? "PASS" : "FAIL", v.waves.passed() ? "PASS" : "FAIL");
   std::string failed;
   if (checks.spectral && !v.spectral.passed) failed = spectral_failure(file, v.spectral);
   if (checks.waves && !v.waves.passed())
-    failed += (failed.empty() ? file + ": " : "; ") + "the wave response does not match its transfer function";
+    failed +=
+        (failed.empty() ? file + ": " : "; ") + "the wave response does not match its transfer function";
   if (!failed.empty()) throw CheckFailed(failed);
   return 0;
 }
@@ -82,8 +83,9 @@ void register_verify(CLI::App& app, std::vector<CommandRunner>& runners) {
       "--channel", args->request.channel,
       "time history to analyse (default: the scenario's [verify] channel, else tip/displacement)");
   CLI::Option* tolerance =
-      cmd->add_option("--tolerance", args->request.tolerance,
-                      "relative tolerance on the high-resolution period (default: the scenario's, else 0.005)")
+      cmd->add_option(
+             "--tolerance", args->request.tolerance,
+             "relative tolerance on the high-resolution period (default: the scenario's, else 0.005)")
           ->check(
               [](const std::string& v) {
                 try {
@@ -109,25 +111,26 @@ void register_verify(CLI::App& app, std::vector<CommandRunner>& runners) {
       "--waves", args->waves,
       "only the wave check: steady-state amplitude/phase (regular) or Welch spectrum and std (irregular) "
       "against the stored transfer function");
-  runners.push_back({cmd, [=] {
-                       spectral::RunChecks checks;
-                       // A spectral option asks for the spectral check; without --spectral or --waves
-                       // (or such an option), the checks that fit the run.
-                       const bool spectral_asked = args->spectral || channel->count() || tolerance->count() ||
-                                                   threshold->count() || expect->count() || json->count();
-                       if (args->waves && spectral_asked && !args->spectral)
-                         throw InputError(
-                             "verify --waves: --channel, --tolerance, --threshold, --expect and --json belong "
-                             "to the spectral check; add --spectral for both");
-                       if (args->waves || spectral_asked) {
-                         checks.waves = args->waves;
-                         checks.spectral = spectral_asked;
-                       } else {
-                         checks = spectral::checks_for_run(args->file);
-                         std::cout << "verify: " << checks.reason << "\n";
-                       }
-                       return run_verify(args->file, checks, args->request, args->json);
-                     }});
+  runners.push_back(
+      {cmd, [=] {
+         spectral::RunChecks checks;
+         // A spectral option asks for the spectral check; without --spectral or --waves
+         // (or such an option), the checks that fit the run.
+         const bool spectral_asked = args->spectral || channel->count() || tolerance->count() ||
+                                     threshold->count() || expect->count() || json->count();
+         if (args->waves && spectral_asked && !args->spectral)
+           throw InputError(
+               "verify --waves: --channel, --tolerance, --threshold, --expect and --json belong "
+               "to the spectral check; add --spectral for both");
+         if (args->waves || spectral_asked) {
+           checks.waves = args->waves;
+           checks.spectral = spectral_asked;
+         } else {
+           checks = spectral::checks_for_run(args->file);
+           std::cout << "verify: " << checks.reason << "\n";
+         }
+         return run_verify(args->file, checks, args->request, args->json);
+       }});
 }
 
 }  // namespace monotower

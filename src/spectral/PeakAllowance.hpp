@@ -42,7 +42,7 @@ struct LobeMode {
 };
 
 struct PeakAllowance {
-  double width_ratio = 1.0;  ///< r_k of the banner
+  double width_ratio = 1.0;   ///< r_k of the banner
   double leakage_bins = 0.0;  ///< delta_k of the banner, bins
   double allowed_bins = 0.0;  ///< fraction x r_k + delta_k
 };

@@ -139,7 +139,8 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
   // The pencil's modes as the FFT sees them: damped frequency, decay rate, amplitude (PeakAllowance).
   std::vector<LobeMode> lobes;
   for (const ModalEstimate& c : pencil)
-    lobes.push_back({c.frequency, std::max(c.damping_ratio, 0.0) * 2.0 * kPi * c.natural_frequency, c.amplitude});
+    lobes.push_back(
+        {c.frequency, std::max(c.damping_ratio, 0.0) * 2.0 * kPi * c.natural_frequency, c.amplitude});
   const std::vector<double> window = spectral_window(o.spectrum.window, x.size());
 
   std::vector<bool> taken(direct.size(), false);
@@ -204,8 +205,8 @@ VerificationReport verify_record(const std::vector<double>& t, const std::vector
   // nothing), or one whose spectrum matched no mode while none was expected.
   const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
   if (!(*hi - *lo > kStillRecord * std::max(std::abs(*lo), std::abs(*hi))))
-    r.note = "nothing moved: the record is constant (" + number_text(*lo, 6) +
-             ") over its " + number_text(r.record_length, 6) + " s";
+    r.note = "nothing moved: the record is constant (" + number_text(*lo, 6) + ") over its " +
+             number_text(r.record_length, 6) + " s";
   else if (r.modes.empty())
     r.note = "no mode matched: no spectral peak above " + number_text(o.peak_threshold, 6) +
              " x the largest and no expected mode";

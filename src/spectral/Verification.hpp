@@ -73,9 +73,9 @@ struct ModeCheck {
 };
 
 struct VerificationReport {
-  std::string channel;    ///< e.g. "tip/displacement"
-  std::string reference;  ///< which direct periods: "frozen_periods", "coupled_periods", "heave_period"
-  std::string units;      ///< of the record
+  std::string channel;        ///< e.g. "tip/displacement"
+  std::string reference;      ///< which direct periods: "frozen_periods", "coupled_periods", "heave_period"
+  std::string units;          ///< of the record
   std::string preprocessing;  ///< what was done to the record before the check ("" : nothing)
   double record_length = 0.0, dt = 0.0, bin_width = 0.0, tolerance = 0.0;
   std::vector<ModeCheck> modes;  ///< detected modes by decreasing amplitude, then missing expected ones

@@ -65,8 +65,8 @@ void remove_wave_response(const Hdf5Reader& f, const std::string& path, FileInpu
       in.record[i] -= std::real(h[j] * c[j] * std::exp(std::complex<double>(0.0, -omega[j] * in.time[i])));
   in.time.erase(in.time.begin(), in.time.begin() + std::ptrdiff_t(first));
   in.record.erase(in.record.begin(), in.record.begin() + std::ptrdiff_t(first));
-  in.preprocessing = "the steady wave response (/wave/transfer_function/" + name + ") removed, from t = " +
-                     number_text(ramp, 6) + " s (the end of the ramp)";
+  in.preprocessing = "the steady wave response (/wave/transfer_function/" + name +
+                     ") removed, from t = " + number_text(ramp, 6) + " s (the end of the ramp)";
 }
 
 FileInput read_input(const std::string& path, const VerifyRequest& rq) {

@@ -52,12 +52,14 @@ std::optional<std::string> global_error_warning(const GlobalError& ge, double rt
   if (!ge.available || !(ge.max_relative > 100.0 * rtol)) return std::nullopt;
   const std::string what =
       atol_given > 0
-          ? fmt::format("simulation.atol = {:g} m (given in the scenario) limits it: remove the key (atol is "
-                        "then derived from rtol) or lower it",
-                        atol_given)
-          : fmt::format("atol (derived from rtol: {:.3g} m) does not bring it down: lower simulation.rtol or "
-                        "use simulation.integrator = \"exact\"",
-                        atol_effective);
+          ? fmt::format(
+                "simulation.atol = {:g} m (given in the scenario) limits it: remove the key (atol is "
+                "then derived from rtol) or lower it",
+                atol_given)
+          : fmt::format(
+                "atol (derived from rtol: {:.3g} m) does not bring it down: lower simulation.rtol or "
+                "use simulation.integrator = \"exact\"",
+                atol_effective);
   return fmt::format(
       "the global error against the exact propagator, {:.3g} of the peak tip displacement, exceeds 100 rtol "
       "= {:.3g}; {}",

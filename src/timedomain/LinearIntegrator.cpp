@@ -20,8 +20,8 @@ namespace monotower {
 namespace {
 
 using detail::Assembled;
-using detail::Sink;
 using detail::sample_times;
+using detail::Sink;
 
 // ---- Checks of the input ------------------------------------------------------------------------
 void check_matrix(const Eigen::MatrixXd& a, Eigen::Index rows, Eigen::Index cols, const char* name) {
