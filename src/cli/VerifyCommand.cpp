@@ -77,7 +77,8 @@ void register_verify(CLI::App& app, std::vector<CommandRunner>& runners) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* cmd = app.add_subcommand(
       "verify",
-      "spectral check of a simulate output file: recovered periods against the direct eigenperiods");
+      "checks of a simulate output file: recovered periods against the direct eigenperiods (spectral), "
+      "the wave response against its transfer function (--waves); by default those that fit the run");
   cmd->add_option("file", args->file, "HDF5 output file of simulate")->required();
   CLI::Option* channel = cmd->add_option(
       "--channel", args->request.channel,
