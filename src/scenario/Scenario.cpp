@@ -82,7 +82,6 @@ const std::set<std::string>& scenario_schema() {
   };
   return keys;
 }
-}  // namespace
 
 /// What initial.value is for each kind of release (README, "Time domain").
 std::string initial_value_meaning(InitialKind kind) {
@@ -102,6 +101,7 @@ std::string initial_value_meaning(InitialKind kind) {
   }
   return "nothing (at rest)";
 }
+}  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   std::ifstream in(path);
