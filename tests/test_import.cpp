@@ -47,15 +47,15 @@ double linear(double z, double L, double Station::*field) {
   return tube(fa).*field + t * (tube(fa + 0.2).*field - tube(fa).*field);
 }
 
-std::vector<double> fe_periods(double L, double top_mass, double top_cg, double top_inertia) {
+std::vector<double> fe_periods(double L, double top_mass, double top_cg, double top_inertia, double g) {
   reference::HermiteBeamProblem p;
   p.length = L;
   for (int k = 1; k < 5; ++k) p.breakpoints.push_back(0.2 * k * L);
   p.bending_stiffness = [L](double z) { return linear(z, L, &Station::ei); };
   p.mass_per_length = [L](double z) { return linear(z, L, &Station::m); };
-  p.axial_load_per_length = [L](double z) { return 9.81 * linear(z, L, &Station::m); };
-  p.top_axial_force = top_mass * 9.81;
-  p.top_mass = top_mass, p.top_cg = top_cg, p.top_inertia = top_inertia, p.gravity = 9.81;
+  p.axial_load_per_length = [L, g](double z) { return g * linear(z, L, &Station::m); };
+  p.top_axial_force = top_mass * g;
+  p.top_mass = top_mass, p.top_cg = top_cg, p.top_inertia = top_inertia, p.gravity = g;
   p.elements = 400;
   return reference::hermite_beam_modes(p, 3).periods;
 }
@@ -85,29 +85,68 @@ TEST_CASE("import bmodes: the section table and the periods of the example tower
     CHECK(std::abs(s.bending_stiffness[i] / t.ei - 1) < 1e-6);
     CHECK(std::abs(s.rotary_inertia[i] / t.rot - 1) < 1e-6);
   }
-  const auto got = model_periods(m), fe = fe_periods(80.0, 0, 0, 0);
+  CHECK(m.environment.gravity == 9.80665);  // the import's default (standard gravity, OpenFAST's)
+  CHECK(m.tower.direction == "fore-aft");
+  const auto got = model_periods(m), fe = fe_periods(80.0, 0, 0, 0, 9.80665);
   for (int k = 0; k < 3; ++k) {
     INFO("T" << k + 1 << " " << got[k] << " s, FE " << fe[k] << " s");
     CHECK(std::abs(got[k] / fe[k] - 1) < 2e-6);  // the file's 7 figures
   }
 }
 
-TEST_CASE("import elastodyn with the main file: length, adjustment factor and tower-top mass", "[import]") {
-  const fs::path out = cli_run::work_dir("test_import") / "elastodyn.toml";
+// The example rotor-nacelle assembly (main-elastodyn.dat, blade-elastodyn.dat), written out by hand in the
+// tower-top frame (x downwind, z up): YawBrMass 1e4 at the top; NacMass 1.5e5 at (1.5, 0, 2.0) with
+// NacYIner = NacMass 1.5^2 (no own yaw inertia); the apex at OverHang c1 + Twr2Shft z, c1 = (cos t, 0, sin t),
+// t = ShftTilt = -6 deg; HubMass 4e4 there with HubIner 2e4 about c1; three blades of 100 kg/m x AdjBlMs
+// 1.2 from HubRad 1.5 to TipRad 30 m in 19 ElastoDyn elements (mass at the element mid-points), precone 0:
+// their c.m. is the apex and, equally spaced, their second-moment tensor about it is (3/2) J (1 - c1 c1^T)
+// with J = sum m_i r_i^2 per blade, so their inertia about the apex is (3/2) J (1 + c1 c1^T).
+struct ExampleRna {
+  double M, cg, fa, ss_locked, ss_free;
+};
+ExampleRna example_rna() {
+  const double t = -6.0 * kPi / 180, c1x = std::cos(t), c1z = std::sin(t);
+  const double ax = -4.0 * c1x, az = 1.8 - 4.0 * c1z;
+  double J = 0, mb = 0;
+  for (int i = 0; i < 19; ++i) {
+    const double dr = 28.5 / 19, r = 1.5 + (i + 0.5) * dr;
+    J += 120.0 * dr * r * r, mb += 120.0 * dr;
+  }
+  const double rotor = 4e4 + 3 * mb, M = 1e4 + 1.5e5 + rotor;
+  ExampleRna e;
+  e.M = M;
+  e.cg = (1.5e5 * 2.0 + rotor * az) / M;
+  e.fa = 1.5e5 * (1.5 * 1.5 + 2.0 * 2.0) + rotor * (ax * ax + az * az) + 1.5 * J;
+  e.ss_locked = 1.5e5 * 2.0 * 2.0 + rotor * az * az + 2e4 * c1x * c1x + 1.5 * J * (1 + c1x * c1x);
+  e.ss_free = e.ss_locked - (2e4 + 3 * J) * c1x * c1x;  // the spin about c1 left out
+  return e;
+}
+
+TEST_CASE("import elastodyn with the main file: length, adjustment factor and the rotor-nacelle assembly",
+          "[import]") {
+  const fs::path dir = cli_run::work_dir("test_import");
+  const fs::path out = dir / "elastodyn.toml";
+  const std::string main_file = (kExamples / "main-elastodyn.dat").string();
   const auto r = cli_run::run("import elastodyn", example_copy("tower-elastodyn.dat"),
-                              {"--main", (kExamples / "main-elastodyn.dat").string(), "-o", out});
+                              {"--main", main_file, "-o", out, "--direction", "both"});
   INFO(r.err);
   REQUIRE(r.code == 0);
-  const Model m = load_model(out.string());
+  const Model m = load_model((dir / "elastodyn-fa.toml").string());
+  const Model ss = load_model((dir / "elastodyn-ss.toml").string());
+  CHECK(m.tower.direction == "fore-aft");
+  CHECK(ss.tower.direction == "side-side");
+  CHECK(m.environment.gravity == 9.81);            // the main file's Gravity
   CHECK(std::abs(m.tower.length - 80.0) < 1e-12);  // TowerHt 82 - TowerBsHt 2
-  // YawBrMass 1e4 at the yaw bearing, NacMass 1.5e5 at (1.5, 2.0), HubMass 4e4 at the hub
-  // (OverHang cos(ShftTilt), Twr2Shft + OverHang sin(ShftTilt)) = (-4 cos 6 deg, 1.8 + 4 sin 6 deg).
-  const double tilt = -6.0 * kPi / 180, hx = -4.0 * std::cos(tilt), hz = 1.8 - 4.0 * std::sin(tilt);
-  const double M = 2.0e5, cg = (1.5e5 * 2.0 + 4e4 * hz) / M;
-  const double I = 1.5e5 * (1.5 * 1.5 + 2.0 * 2.0) + 4e4 * (hx * hx + hz * hz);
-  CHECK(std::abs(m.top_body.mass - M) < 1e-6);
-  CHECK(std::abs(m.top_body.centre_of_gravity - cg) < 1e-12);
-  CHECK(std::abs(m.top_body.inertia / I - 1) < 1e-12);
+  const ExampleRna e = example_rna();
+  CHECK(std::abs(m.top_body.mass / e.M - 1) < 1e-14);
+  CHECK(std::abs(m.top_body.centre_of_gravity - e.cg) < 1e-12);
+  CHECK(std::abs(m.top_body.inertia / e.fa - 1) < 1e-12);
+  CHECK(std::abs(ss.top_body.inertia / e.ss_locked - 1) < 1e-12);
+  const auto free =
+      cli_run::run("import elastodyn", example_copy("tower-elastodyn.dat"),
+                   {"--main", main_file, "-o", dir / "free.toml", "--direction", "ss", "--rotor", "free"});
+  REQUIRE(free.code == 0);
+  CHECK(std::abs(load_model((dir / "free.toml").string()).top_body.inertia / e.ss_free - 1) < 1e-12);
   const auto& s = m.tower.sections;
   REQUIRE(s.z.size() == 6);
   CHECK(s.rotary_inertia.empty());       // ElastoDyn's tower file has none
@@ -115,7 +154,7 @@ TEST_CASE("import elastodyn with the main file: length, adjustment factor and to
     CHECK(std::abs(s.mass_per_length[i] / tube(0.2 * static_cast<double>(i)).m - 1) < 1e-6);
     CHECK(std::abs(s.bending_stiffness[i] / tube(0.2 * static_cast<double>(i)).ei - 1) < 1e-6);
   }
-  const auto got = model_periods(m), fe = fe_periods(80.0, M, cg, I);
+  const auto got = model_periods(m), fe = fe_periods(80.0, e.M, e.cg, e.fa, 9.81);
   for (int k = 0; k < 3; ++k) {
     INFO("T" << k + 1 << " " << got[k] << " s, FE " << fe[k] << " s");
     CHECK(std::abs(got[k] / fe[k] - 1) < 2e-6);

@@ -171,7 +171,7 @@ std::vector<Mode> EigenAnalysis::coupled_modes(int count) const {
 }
 
 double EigenAnalysis::heave_stiffness() const {
-  if (structure_.soil.rigid) return std::numeric_limits<double>::infinity();
+  if (!model_.soil.heaves()) return std::numeric_limits<double>::infinity();
   double k = structure_.soil.vertical;
   if (model_.has_sea()) {
     // Errata 12: lifting the bottom-standing tower lowers the pressure on its upward-facing area
@@ -185,8 +185,8 @@ double EigenAnalysis::heave_stiffness() const {
 }
 
 double EigenAnalysis::heave_dry_period() const {
-  if (structure_.soil.rigid) return std::numeric_limits<double>::quiet_NaN();
-  const double mass = model_.top_body.mass + geometry_.beam_mass() + geometry_.liquid_mass();
+  if (!model_.soil.heaves()) return std::numeric_limits<double>::quiet_NaN();
+  const double mass = geometry_.heave_mass();
   return 2 * kPi / std::sqrt(heave_stiffness() / mass);  // eq. (40), left side
 }
 

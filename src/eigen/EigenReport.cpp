@@ -8,6 +8,7 @@ EigenReport make_eigen_report(const EigenAnalysis& an, int modes) {
   EigenReport r;
   const auto& m = an.model();
   r.name = m.name;
+  r.direction = m.tower.direction;
   r.hydro_external = name_of(m.has_sea() ? an.external().level() : HydroLevel::None, kHydroLevelNames);
   r.hydro_internal = name_of(an.internal().level, kHydroLevelNames);
   r.structural = an.structural_modes(modes);

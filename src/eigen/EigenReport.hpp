@@ -11,6 +11,7 @@ namespace monotower {
 
 struct EigenReport {
   std::string name, hydro_external, hydro_internal;
+  std::string direction;  // tower.direction of an imported tower ("fore-aft" | "side-side" | "")
   std::vector<Mode> structural, coupled;
   std::vector<double> sloshing_periods;
   double heave_dry_period = 0, heave_period = 0, heave_added_mass_ratio = 0;

@@ -24,9 +24,11 @@ HeavePeriod heave_period(const TowerGeometry& geometry,
                          const std::function<std::pair<double, double>(double)>& coefficients) {
   const Model& m = geometry.model();
   HeavePeriod p;
-  p.mass = m.top_body.mass + geometry.beam_mass() + geometry.liquid_mass();
-  if (m.soil.rigid) {
-    p.note = "rigid soil: the tower cannot heave (k3 infinite), no heave period";
+  p.mass = geometry.heave_mass();
+  if (!m.soil.heaves()) {
+    p.note = m.soil.rigid
+                 ? "rigid soil: the tower cannot heave (k3 infinite), no heave period"
+                 : "soil.base_stiffness without vertical_stiffness: the base cannot heave, no heave period";
     return p;
   }
   p.soil_stiffness = soil_springs(m.soil).vertical;  // k3 = 4 G_s r4 / (1 - nu_s)   (3)
@@ -89,8 +91,8 @@ HeavePeriod heave_eigen(const EigenAnalysis& an) {
       return std::make_pair(s.a33, s.b33);
     });
   HeavePeriod p;
-  if (an.structure().soil.rigid) {
-    p.note = "rigid soil: no heave period";
+  if (!an.model().soil.heaves()) {
+    p.note = an.model().soil.rigid ? "rigid soil: no heave period" : "the base cannot heave: no heave period";
     return p;
   }
   p.available = true;

@@ -67,6 +67,10 @@ class TowerGeometry {
   /// M_b, kg: the distributed mass int m dz plus the point masses of [[tower.point_mass]].
   double beam_mass() const { return beam_mass_; }
   double liquid_mass() const { return liquid_mass_; }  // M_l, kg
+  /// The mass that heaves, eq. (40): M_p + M_b + M_l (+ the base support's mass of [soil] base_mass).
+  double heave_mass() const {
+    return model_.top_body.mass + beam_mass_ + liquid_mass_ + model_.soil.base.mass;
+  }
   const Model& model() const { return model_; }
 
  private:

@@ -52,6 +52,9 @@ std::string canonical_hydro_inputs(const Model& m, const TowerGeometry& geometry
   for (std::size_t i = 0; i < t.segments.size(); ++i)
     put(fmt::format("tower.segments[{}].z", i), num(t.segments[i].z_from) + " " + num(t.segments[i].z_to));
   put("soil.rigid", m.soil.rigid ? "true" : "false");
+  // A base matrix without a vertical spring solves no heave problem (the key appears only then, so that
+  // the databases of the half-space soil keep their hashes).
+  if (!m.soil.rigid && !m.soil.heaves()) put("soil.heaves", "false");
   const auto& d = m.discretisation;
   put("discretisation.beam_functions",
       fmt::format("{} {} {}", d.beam_functions[0], d.beam_functions[1], d.beam_functions[2]));

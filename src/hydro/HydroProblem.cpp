@@ -24,7 +24,7 @@ HydroProblem::HydroProblem(const Model& model, HydroLevel external, HydroLevel i
   limits_.excitation = limits_.frequency_dependent;
   if (limits_.excitation)
     limits_.excitation_phase = {geometry_.r3(), model_.environment.gravity, model_.environment.sea_depth};
-  if (external == HydroLevel::Trefftz && model_.has_sea() && !model_.soil.rigid) {
+  if (external == HydroLevel::Trefftz && model_.has_sea() && model_.soil.heaves()) {
     heave_ = std::make_unique<HeaveRadiation>(geometry_, HeaveOptions::from_model(model_));
     limits_.heave = true;
   }

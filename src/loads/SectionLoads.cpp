@@ -23,8 +23,11 @@ BaseReaction base_reaction(const BeamBasis& basis, const SoilSprings& soil, cons
   const cd t0 = d1.cast<cd>().dot(weights);  // W'(0)
   const cd iw(0.0, omega);
   BaseReaction r;
-  r.shear = (soil.horizontal - iw * dashpots[0]) * w0;  // eq. (3), k2, and c_x d/dt
-  r.moment = (soil.rocking - iw * dashpots[1]) * t0;    // k4 and c_r d/dt
+  // eq. (3), k2 and k4 with c_x, c_r d/dt; a base matrix adds K15 and its constant damping C.
+  const BaseMatrix& c = soil.damping;
+  const cd coupling = soil.coupling - iw * c.a15;
+  r.shear = (soil.horizontal - iw * (dashpots[0] + c.a11)) * w0 + coupling * t0;
+  r.moment = coupling * w0 + (soil.rocking - iw * (dashpots[1] + c.a55)) * t0;
   return r;
 }
 

@@ -64,7 +64,30 @@ struct Tower {
   std::vector<Segment> segments;
   std::vector<PointMass> point_masses;  // [[tower.point_mass]], ascending z
   SectionTable sections;
+  /// tower.direction: the bending plane a wind-tool import describes, "fore-aft" or "side-side" ("": not
+  /// said). Only echoed into reports; the physics is planar either way.
+  std::string direction;
   double liquid_depth() const { return inner_liquid_level - shaft_bottom; }  // h
+};
+
+/// A 2 x 2 symmetric matrix on the base freedoms (W(0), W'(0)): [[a11, a15], [a15, a55]] (wind-tool
+/// notation: 1 the lateral translation, 5 the rocking rotation).
+struct BaseMatrix {
+  double a11 = 0.0, a15 = 0.0, a55 = 0.0;
+};
+
+/// [soil] base_stiffness (issue 19): the foundation given as the wind tools give it, a coupled lateral-
+/// rocking stiffness matrix at z = 0 (p-y analyses, BModes' tower-support block) instead of the half-space
+/// springs (3), with its damping, the support's own mass and inertia and a constant added-mass matrix.
+struct BaseSupport {
+  bool present = false;
+  BaseMatrix stiffness;             // K11 N/m, K15 N/rad, K55 N m/rad
+  BaseMatrix damping;               // C11 N s/m, C15 N s/rad, C55 N m s/rad
+  BaseMatrix added_mass;            // A11 kg, A15 kg m, A55 kg m^2
+  double vertical_stiffness = 0.0;  // N/m; 0: the base cannot heave
+  double mass = 0.0;                // kg, its point moves by W(0) + z_c W'(0)
+  double centre_of_mass = 0.0;      // z_c, m, of the support's centre of mass from the base (< 0: below)
+  double inertia = 0.0;             // kg m^2, about its centre of mass, rotating with W'(0)
 };
 
 struct Soil {
@@ -73,6 +96,10 @@ struct Soil {
   double poisson_ratio = 0.0;      // nu_s
   double foundation_radius = 0.0;  // r4, m
   double density = 2000.0;         // rho_s, kg/m^3 (soil dashpots only; default: a dense sand or clay)
+  BaseSupport base;                // present: replaces G_s, nu_s, r4
+  /// Whether the tower can heave on this soil (rigid soil and a base matrix without a vertical stiffness
+  /// cannot).
+  bool heaves() const { return !rigid && (!base.present || base.vertical_stiffness > 0.0); }
 };
 
 struct TopBody {

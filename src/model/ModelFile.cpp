@@ -11,6 +11,7 @@
 
 #include "core/Errors.hpp"
 #include "core/ValueText.hpp"
+#include "model/BaseSupport.hpp"
 #include "model/TomlAccess.hpp"
 #include "model/TowerSections.hpp"
 
@@ -52,12 +53,20 @@ const std::set<std::string>& model_schema() {
       "tower.sections.bending_stiffness",
       "tower.sections.rotary_inertia",
       "tower.sections.outer_diameter",
+      "tower.direction",
       "soil",
       "soil.rigid",
       "soil.shear_modulus",
       "soil.poisson_ratio",
       "soil.foundation_radius",
       "soil.density",
+      "soil.base_stiffness",
+      "soil.base_damping",
+      "soil.base_added_mass",
+      "soil.base_mass",
+      "soil.base_centre_of_mass",
+      "soil.base_inertia",
+      "soil.vertical_stiffness",
       "top_body",
       "top_body.mass",
       "top_body.centre_of_gravity",
@@ -251,6 +260,7 @@ Model load_model_text(const std::string& text, const std::string& label,
 
   read_point_masses(r, t);
   read_section_table(r, t);
+  if (r.has("tower.direction")) t.direction = r.choice_or("tower.direction", "", {"fore-aft", "side-side"});
 
   // environment vs tower
   if (env.sea_depth > 0.0 && env.sea_depth < l2)
@@ -267,7 +277,11 @@ Model load_model_text(const std::string& text, const std::string& label,
   // [soil]
   auto& soil = m.soil;
   soil.rigid = r.boolean_or("soil.rigid", false);
-  if (!soil.rigid) {
+  if (soil.rigid && (r.has("soil.base_stiffness") || has_base_support_keys(r)))
+    throw InputError(label, "soil.rigid", "true",
+                     "a rigid soil takes no soil.base_* or vertical_stiffness keys");
+  if (!soil.rigid) read_base_support(r, soil);
+  if (!soil.rigid && !soil.base.present) {
     soil.shear_modulus = r.number("soil.shear_modulus", Rule::Positive);
     soil.poisson_ratio = r.number("soil.poisson_ratio", Rule::NonNegative);
     if (soil.poisson_ratio >= 0.5)

@@ -16,6 +16,7 @@ static std::string describe(const Mode& md) {
 void print_eigen_table(std::ostream& os, const EigenReport& r) {
   os << fmt::format("monotower eigen: {}   (external: {}, internal: {}; Q = {})\n", r.name, r.hydro_external,
                     r.hydro_internal, r.basis_size);
+  if (!r.direction.empty()) os << "direction: " << r.direction << " (tower.direction)\n";
   os << "\nStructural eigenperiods (57), sloshing neglected; mode scaled to max|W| = 1 m\n";
   os << fmt::format("  {:>4}  {:>12}  {}\n", "k", "T_k [s]", "shape");
   for (std::size_t k = 0; k < r.structural.size(); ++k)
@@ -49,6 +50,8 @@ void print_eigen_table(std::ostream& os, const EigenReport& r) {
     os << fmt::format("  k2 (horizontal)                {:>14.6e} N/m\n", r.soil.horizontal);
     os << fmt::format("  k3 (vertical)                  {:>14.6e} N/m\n", r.soil.vertical);
     os << fmt::format("  k4 (rocking)                   {:>14.6e} N m/rad\n", r.soil.rocking);
+    if (r.soil.matrix)
+      os << fmt::format("  K15 (coupling, base matrix)    {:>14.6e} N/rad\n", r.soil.coupling);
   }
 }
 
@@ -64,9 +67,11 @@ std::string eigen_report_json(const EigenReport& r) {
   soil.add("rigid", r.soil.rigid)
       .add("k2", r.soil.horizontal)
       .add("k3", r.soil.vertical)
-      .add("k4", r.soil.rocking);
+      .add("k4", r.soil.rocking)
+      .add("k15", r.soil.coupling);
   JsonObject o;
   o.add("name", r.name)
+      .add("direction", r.direction)
       .add("hydro", hydro)
       .add("structural_periods", ts)
       .add("structural_descriptions", desc)

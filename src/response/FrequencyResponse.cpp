@@ -45,6 +45,11 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   // Soil dashpots: the Veletsos-Verbic impedance's Im S(omega) / omega at each frequency (the frequency
   // domain takes the frequency-dependent foundation damping exactly; structure/FoundationImpedance).
   std::unique_ptr<FoundationImpedance> impedance;
+  if (options.soil_dashpots && model.soil.base.present)
+    throw InputError(
+        model.source_file, "soil_dashpots", "true",
+        "the Veletsos-Verbic dashpots need the half-space soil; soil.base_stiffness takes its damping "
+        "from soil.base_damping (always applied)");
   if (options.soil_dashpots && !model.soil.rigid)
     impedance = std::make_unique<FoundationImpedance>(model.soil);
 
@@ -58,8 +63,8 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   // Heave: the database holds A33, B33, X_3 on elastic soil only (a rigid soil has no heave freedom, and
   // the database solves no heave problem for it): X_3 is NaN there.
   const bool heave = hydro.has_heave();
-  const double heave_mass = model.top_body.mass + an.geometry().beam_mass() + an.geometry().liquid_mass();
-  const double kv = st.soil.rigid ? 0.0 : an.heave_stiffness();
+  const double heave_mass = an.geometry().heave_mass();
+  const double kv = model.soil.heaves() ? an.heave_stiffness() : 0.0;
 
   // The basis holds xi_1 = 1 and xi_2 = z / L on elastic soil (BeamBasis.hpp): their rows are the global
   // force and moment balances.
@@ -99,7 +104,10 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
   run_independent(N, [&](int k) {
     const double w = omega(k), w2 = w * w;
     const Eigen::Vector3d dashpots = impedance ? impedance->dashpots_at(w) : Eigen::Vector3d::Zero().eval();
-    const Eigen::MatrixXd Csoil = dashpots[0] * w0 * w0.transpose() + dashpots[1] * r0 * r0.transpose();
+    const BaseMatrix& cb = st.soil.damping;  // [soil] base_damping (zero on the half-space)
+    const Eigen::MatrixXd Csoil = (dashpots[0] + cb.a11) * w0 * w0.transpose() +
+                                  (dashpots[1] + cb.a55) * r0 * r0.transpose() +
+                                  cb.a15 * (w0 * r0.transpose() + r0 * w0.transpose());
     const HydroSample r = hydro.sample(w);  // A, B and the Haskind X of one solve (exact read)
     // What the database does not hold: the rows of the section test fields at wet heights (SectionHydro).
     const SectionHydroRows wet_rows = section_hydro ? section_hydro->rows(w) : SectionHydroRows{};

@@ -7,10 +7,12 @@ BaseLoadRows base_load_rows(const TimeDomainModel& td, const SoilSprings& soil) 
   BaseLoadRows r;
   if (soil.rigid || td.base_displacement.size() == 0) return r;
   r.available = true;
-  r.shear_q = soil.horizontal * td.base_displacement;  // eq. (3): k2 W(0)
-  r.moment_q = soil.rocking * td.base_rotation;        // k4 W'(0)
-  r.shear_v = td.dashpots[0] * td.base_displacement;   // c_x dW(0)/dt
-  r.moment_v = td.dashpots[1] * td.base_rotation;      // c_r dW'(0)/dt
+  // eq. (3): k2 W(0), k4 W'(0), dashpots c_x, c_r; a base matrix adds K15 and its constant damping C.
+  const BaseMatrix& c = soil.damping;
+  r.shear_q = soil.horizontal * td.base_displacement + soil.coupling * td.base_rotation;
+  r.moment_q = soil.coupling * td.base_displacement + soil.rocking * td.base_rotation;
+  r.shear_v = (td.dashpots[0] + c.a11) * td.base_displacement + c.a15 * td.base_rotation;
+  r.moment_v = c.a15 * td.base_displacement + (td.dashpots[1] + c.a55) * td.base_rotation;
   r.note =
       "soil reactions k2 W(0) + c_x W'(0)_t and k4 W'(0) + c_r W'(0)_t (constant dashpots of "
       "[damping] soil_dashpots, if any)";

@@ -24,9 +24,11 @@ bool heave_excited(const Scenario& sc, const Model& model) {
   const bool heave_start = sc.initial.kind == InitialKind::Heave;
   bool excited = heave_start;
   for (const auto& l : sc.loads) excited = excited || l.direction == LoadDirection::Vertical;
-  if (excited && model.soil.rigid)
-    throw InputError(sc.source_file, heave_start ? "initial.kind" : "load.direction",
-                     heave_start ? "\"heave\"" : "\"vertical\"", "a rigid soil has no heave");
+  if (excited && !model.soil.heaves())
+    throw InputError(
+        sc.source_file, heave_start ? "initial.kind" : "load.direction",
+        heave_start ? "\"heave\"" : "\"vertical\"",
+        "this soil lets the tower not heave (rigid, or soil.base_stiffness without vertical_stiffness)");
   return excited;
 }
 
@@ -54,7 +56,7 @@ void integrated_matrices(const EigenAnalysis& an, const Scenario& sc, const Reta
     } else if (radiation != RadiationKind::None) {
       a33 = heave_coefficients(an, std::numeric_limits<double>::infinity()).added_mass;
     }
-    M(keep, keep) = an.model().top_body.mass + an.geometry().beam_mass() + an.geometry().liquid_mass() + a33;
+    M(keep, keep) = an.geometry().heave_mass() + a33;
     K(keep, keep) = an.heave_stiffness();
   }
   td.system.M = M;
@@ -137,6 +139,10 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
   if (sc.damping.soil_dashpots && model.soil.rigid)
     throw InputError(sc.source_file, "damping.soil_dashpots", "true",
                      "the model's soil is rigid (soil.rigid = true): there is no foundation to damp");
+  if (sc.damping.soil_dashpots && model.soil.base.present)
+    throw InputError(sc.source_file, "damping.soil_dashpots", "true",
+                     "the Veletsos-Verbic dashpots need the half-space soil; a soil.base_stiffness model "
+                     "takes its damping from soil.base_damping (always applied)");
 
   // omega_0: the first coupled eigenfrequency unless given.
   td.frozen_omega = sim.frozen_omega > 0 ? sim.frozen_omega : an.coupled_modes(1).front().omega;
@@ -147,12 +153,20 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
   td.retained_periods = rm.periods;
   td.dropped_periods = rm.dropped_periods;
   // Waves push in heave too (X_3): integrate it with them on elastic soil.
-  td.heave = !model.soil.rigid && (heave_excited(sc, model) || sc.waves.kind != WaveKind::None);
+  td.heave = model.soil.heaves() && (heave_excited(sc, model) || sc.waves.kind != WaveKind::None);
 
   integrated_matrices(an, sc, rm, td);
   radiation_memory(an, sc, td);
   output_rows(an, td);
   assemble_soil_dashpots(sc, td);
+  const BaseMatrix& cb = model.soil.base.damping;  // [soil] base_damping: constant, always applied
+  if (model.soil.base.present && (cb.a11 != 0 || cb.a15 != 0 || cb.a55 != 0)) {
+    const Eigen::Index n = td.system.M.rows();
+    if (td.system.C.size() == 0) td.system.C = Eigen::MatrixXd::Zero(n, n);
+    const Eigen::MatrixXd w = td.base_displacement.transpose(), r = td.base_rotation.transpose();
+    td.system.C += cb.a11 * w * w.transpose() + cb.a55 * r * r.transpose() +
+                   cb.a15 * (w * r.transpose() + r * w.transpose());
+  }
   const int q = an.basis().size();
   const Eigen::MatrixXd Phib = td.Phi.topRows(q);
   Eigen::VectorXd v, d1, d2;

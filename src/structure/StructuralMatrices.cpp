@@ -3,6 +3,7 @@
 #include "basis/BeamBasis.hpp"
 #include "core/Quadrature.hpp"
 #include "geometry/TowerGeometry.hpp"
+#include "model/Model.hpp"
 
 namespace monotower {
 
@@ -43,8 +44,21 @@ StructuralMatrices assemble_structure(const TowerGeometry& geometry, const BeamB
   Eigen::MatrixXd soil = Eigen::MatrixXd::Zero(q, q);
   if (!out.soil.rigid) {
     basis.evaluate_all(0.0, v, d1, d2);
-    soil.noalias() += out.soil.horizontal * v * v.transpose();
-    soil.noalias() += out.soil.rocking * d1 * d1.transpose();
+    // k2 W(0)^2 / 2 + K15 W(0) W'(0) + k4 W'(0)^2 / 2 of strain energy (eq. (3), or [soil] base_stiffness)
+    const auto base_form = [&](const BaseMatrix& a, Eigen::MatrixXd& into) {
+      into.noalias() += a.a11 * v * v.transpose() + a.a55 * d1 * d1.transpose();
+      into.noalias() += a.a15 * (v * d1.transpose() + d1 * v.transpose());
+    };
+    base_form({out.soil.horizontal, out.soil.coupling, out.soil.rocking}, soil);
+    // The support's mass (its centre at z_c moves by W(0) + z_c W'(0)), its inertia and its constant added
+    // mass; its weight tilts with the base like the top body's, -z_c M_s g W'(0)^2 of potential energy.
+    const BaseSupport& b = m.soil.base;
+    if (b.present) {
+      const double zc = b.centre_of_mass;
+      base_form({b.mass, b.mass * zc, b.inertia + b.mass * zc * zc}, mass);
+      base_form(b.added_mass, mass);
+      geo.noalias() -= (zc * b.mass * g) * d1 * d1.transpose();
+    }
   }
   out.stiffness = bend + geo + soil;
   out.geometric = geo;

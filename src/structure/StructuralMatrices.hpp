@@ -6,7 +6,8 @@
 //   (xi'(L) zeta(L) + xi(L) zeta'(L)) + I_p11 xi'(L) zeta'(L),
 //   plus, per point mass, M xi(z_p) zeta(z_p) + J xi'(z_p) zeta'(z_p), and with physics.rotary_inertia the
 //   Rayleigh term int rho I xi' zeta' dz. E I, rho_b S_b, rho I come from TowerGeometry (tube or section
-//   table).
+//   table). With [soil] base_stiffness the soil terms are K11 xi(0) zeta(0) + K15 (xi(0) zeta'(0) + xi'(0)
+//   zeta(0)) + K55 xi'(0) zeta'(0), and M_B gets the support's mass, inertia and added mass in the same form.
 #include <Eigen/Dense>
 
 #include "structure/SoilSprings.hpp"
