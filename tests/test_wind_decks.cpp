@@ -82,7 +82,7 @@ TEST_CASE("IEA-15 tower without RNA: BModes main file against BModes' own output
   CHECK(std::abs(m.tower.length - (144.386 - 15.0)) < 1e-9);  // radius - hub_rad
   CHECK(m.top_body.mass == 0.0);
   const auto modes =
-      reference::bmodes_out_modes((kData / "iea15-bmodes/RNAoff/BModes_tower.out").string(), 129.386);
+      reference::bmodes_out_modes((kData / "iea15-bmodes/RNAoff/BModes_tower.out").string(), 1.0);
   for (const char* d : {"fa", "ss"}) {
     const auto bm = reference::bmodes_frequencies(modes, d[0] == 'f' ? 'f' : 's', 3);
     REQUIRE(bm.size() == 3);
@@ -141,12 +141,12 @@ TEST_CASE("NREL 5-MW onshore: the rotor-nacelle assembly of the ElastoDyn deck a
   CHECK(ss.top_body.inertia > 1.2 * fa.top_body.inertia);
 }
 
-TEST_CASE("IEA-15 tower with RNA: BModes' cm_axial reading reproduces its output; the file's reading differs",
+TEST_CASE("IEA-15 tower with RNA: BModes' cm_axial reading reproduces its output, the file's reading differs",
           "[import][decks]") {
   const fs::path dir = deck_copy("iea15-bmodes");
   snap_station_pairs(dir / "RNAon" / "BModes_tower_prop.dat");
   const auto modes =
-      reference::bmodes_out_modes((kData / "iea15-bmodes/RNAon/BModes_tower.out").string(), 129.386);
+      reference::bmodes_out_modes((kData / "iea15-bmodes/RNAon/BModes_tower.out").string(), 1.0);
   for (const char* reading : {"bmodes-v3", "file"}) {
     const fs::path out = dir / (std::string("rna-on-") + reading + ".toml");
     const auto r =

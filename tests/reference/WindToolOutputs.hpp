@@ -4,7 +4,8 @@
 //        output files kept under tests/data/ (README there gives source, commit and licence).
 //   BModes .out: blocks "-------- Mode No.   k  (freq = 0.24429E+00 Hz)", a header, then rows span_loc,
 //     s-s disp, s-s slope, f-a disp, f-a slope, twist; a mode is side-side, fore-aft or twist by which of
-//     max|s-s disp|, max|f-a disp| and max|twist| (rad, times the length for comparable metres) is largest.
+//     max|s-s disp|, max|f-a disp| and max|twist| (rad, times `twist_scale` metres) is largest (1 m: a twist mode turns
+//     the sections by more radians than it moves them in metres; BModes' bending modes carry little twist).
 //   OpenFAST .lin: "A: n x n" followed by n rows of the state matrix; the natural frequencies are
 //     |lambda| / (2 pi) of its eigenvalues (an undamped-like measure, 1 % structural damping moves it by
 //     5e-5), each pair assigned to the state whose displacement entry dominates its eigenvector.
@@ -22,14 +23,14 @@ struct BmodesMode {
   char kind = '?';       // 's' side-side, 'f' fore-aft, 't' twist
 };
 
-inline std::vector<BmodesMode> bmodes_out_modes(const std::string& path, double length) {
+inline std::vector<BmodesMode> bmodes_out_modes(const std::string& path, double twist_scale) {
   std::ifstream in(path);
   std::vector<BmodesMode> modes;
   std::string line;
   double ss = 0, fa = 0, tw = 0;
   const auto close = [&] {
     if (modes.empty()) return;
-    modes.back().kind = (tw * length > std::max(ss, fa)) ? 't' : (ss > fa ? 's' : 'f');
+    modes.back().kind = (tw * twist_scale > std::max(ss, fa)) ? 't' : (ss > fa ? 's' : 'f');
   };
   while (std::getline(in, line)) {
     const auto at = line.find("(freq = ");
