@@ -297,3 +297,38 @@ TEST_CASE(
        "-o", oe},
       {"bad_blade.dat", "line 17", "6.789x500E+02", "finite number"});
 }
+
+TEST_CASE("BModes tower-support block: CS_Monopile's mudline matrix becomes soil.base_stiffness", "[import][decks]") {
+  const fs::path dir = deck_copy("bmodes-examples");
+  const auto r = cli_run::run("import bmodes", dir / "CS_Monopile.bmi",
+                              {"--gravity", "0", "--direction", "both", "-o", (dir / "cs.toml").string()});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const Model fa = load_model((dir / "cs-fa.toml").string()), ss = load_model((dir / "cs-ss.toml").string());
+  CHECK(std::abs(fa.tower.length - (87.6 + 20.0)) < 1e-9);  // radius + draft - hub_rad (BModes.f90)
+  // mooring_K rows/columns surge-pitch (1, 5) and sway-roll (2, 4) at ref_msl = draft (p = 0); roll = -W'.
+  REQUIRE(fa.soil.base.present);
+  CHECK(fa.soil.base.stiffness.a11 == 2574800000.0);
+  CHECK(fa.soil.base.stiffness.a15 == -22532500000.0);
+  CHECK(fa.soil.base.stiffness.a55 == 262912300000.0);
+  CHECK(ss.soil.base.stiffness.a15 == -22532500000.0);  // -K24
+  CHECK(!fa.soil.heaves());                             // hub_conn 3 holds the base axially
+  // The coupling matters: without K15 the first two fore-aft modes rise by about 10 % and 18 %.
+  const auto with = frequencies(dir / "cs-fa.toml", 2);
+  const auto without = frequencies(dir / "cs-fa.toml", 2,
+                                   {{"soil.base_stiffness", "[[2574800000.0, 0.0], [0.0, 262912300000.0]]"}});
+  std::cout << "CS_Monopile FA1 " << with[0] << " Hz, without K15 " << without[0] << " Hz ("
+            << 100 * (without[0] / with[0] - 1) << " %); FA2 " << with[1] << ", " << without[1] << " Hz ("
+            << 100 * (without[1] / with[1] - 1) << " %)\n";
+  CHECK(without[0] > 1.05 * with[0]);
+  // A reference point p = 10 m below the flexible base: T_pform moves the matrix up, K' = T^T K T with
+  // T = [[1, -p], [0, 1]]: K11, K15 - p K11, K55 - 2 p K15 + p^2 K11.
+  std::string text = cli_run::read_file(dir / "CS_Monopile.bmi");
+  text = cli_run::replaced(text, "20.0       ref_msl", "30.0       ref_msl");
+  std::ofstream(dir / "CS_ref30.bmi") << text;
+  REQUIRE(cli_run::run("import bmodes", dir / "CS_ref30.bmi", {"-o", (dir / "cs30.toml").string()}).code == 0);
+  const Model m30 = load_model((dir / "cs30.toml").string());
+  const double p = 10, k11 = 2574800000.0, k15 = -22532500000.0, k55 = 262912300000.0;
+  CHECK(std::abs(m30.soil.base.stiffness.a15 / (k15 - p * k11) - 1) < 1e-14);
+  CHECK(std::abs(m30.soil.base.stiffness.a55 / (k55 - 2 * p * k15 + p * p * k11) - 1) < 1e-14);
+}
