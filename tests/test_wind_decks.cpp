@@ -66,6 +66,20 @@ std::vector<double> frequencies(const fs::path& model, int count,
   for (const auto& mode : an.structural_modes(count)) f.push_back(mode.omega / (2 * kPi));
   return f;
 }
+
+// The NREL 5-MW onshore deck of the linearisation (ws00.0_ED.dat with its blade and tower files) imported in
+// both directions as STEM-fa.toml and STEM-ss.toml; returns the folder.
+fs::path import_nrel5mw(const std::string& stem) {
+  const fs::path dir = deck_copy("nrel5mw");
+  const fs::path tower = dir / "5MW_Baseline" / "NRELOffshrBsline5MW_Onshore_ElastoDyn_Tower.dat";
+  const fs::path main = dir / "linearization_outputs" / "ws00.0_ED.dat";
+  const auto r =
+      cli_run::run("import elastodyn", tower,
+                   {"--main", main.string(), "--direction", "both", "-o", (dir / (stem + ".toml")).string()});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  return dir;
+}
 }  // namespace
 
 TEST_CASE("IEA-15 tower without RNA: BModes main file against BModes' own output, f1..f3 within 0.5 %",
@@ -106,14 +120,7 @@ TEST_CASE("IEA-15 tower without RNA: BModes main file against BModes' own output
 
 TEST_CASE("NREL 5-MW onshore: the rotor-nacelle assembly of the ElastoDyn deck against ElastoDyn's summary",
           "[import][decks]") {
-  const fs::path dir = deck_copy("nrel5mw");
-  const fs::path tower = dir / "5MW_Baseline" / "NRELOffshrBsline5MW_Onshore_ElastoDyn_Tower.dat";
-  const fs::path main = dir / "linearization_outputs" / "ws00.0_ED.dat";
-  const auto r =
-      cli_run::run("import elastodyn", tower,
-                   {"--main", main.string(), "--direction", "both", "-o", (dir / "5mw.toml").string()});
-  INFO(r.out << r.err);
-  REQUIRE(r.code == 0);
+  const fs::path dir = import_nrel5mw("5mw");
   const Model fa = load_model((dir / "5mw-fa.toml").string()),
               ss = load_model((dir / "5mw-ss.toml").string());
   CHECK(fa.environment.gravity == 9.80665);  // the deck's Gravity
@@ -175,13 +182,7 @@ TEST_CASE("IEA-15 tower with RNA: BModes' cm_axial reading reproduces its output
 
 TEST_CASE("NREL 5-MW onshore: first fore-aft and side-side frequencies against OpenFAST's linearisation",
           "[import][decks]") {
-  const fs::path dir = deck_copy("nrel5mw");
-  const fs::path tower = dir / "5MW_Baseline" / "NRELOffshrBsline5MW_Onshore_ElastoDyn_Tower.dat";
-  const fs::path main = dir / "linearization_outputs" / "ws00.0_ED.dat";
-  const auto r =
-      cli_run::run("import elastodyn", tower,
-                   {"--main", main.string(), "--direction", "both", "-o", (dir / "lin.toml").string()});
-  REQUIRE(r.code == 0);
+  const fs::path dir = import_nrel5mw("lin");
   // ws00.0.1.lin: OpenFAST v2.5 at 0 rpm, generator DOF off, drivetrain flexible; states 1 and 2 are the
   // 1st tower fore-aft and side-side modes (its header).
   const Eigen::MatrixXd A =
@@ -298,7 +299,8 @@ TEST_CASE(
       {"bad_blade.dat", "line 17", "6.789x500E+02", "finite number"});
 }
 
-TEST_CASE("BModes tower-support block: CS_Monopile's mudline matrix becomes soil.base_stiffness", "[import][decks]") {
+TEST_CASE("BModes tower-support block: CS_Monopile's mudline matrix becomes soil.base_stiffness",
+          "[import][decks]") {
   const fs::path dir = deck_copy("bmodes-examples");
   const auto r = cli_run::run("import bmodes", dir / "CS_Monopile.bmi",
                               {"--gravity", "0", "--direction", "both", "-o", (dir / "cs.toml").string()});
@@ -326,7 +328,8 @@ TEST_CASE("BModes tower-support block: CS_Monopile's mudline matrix becomes soil
   std::string text = cli_run::read_file(dir / "CS_Monopile.bmi");
   text = cli_run::replaced(text, "20.0       ref_msl", "30.0       ref_msl");
   std::ofstream(dir / "CS_ref30.bmi") << text;
-  REQUIRE(cli_run::run("import bmodes", dir / "CS_ref30.bmi", {"-o", (dir / "cs30.toml").string()}).code == 0);
+  REQUIRE(cli_run::run("import bmodes", dir / "CS_ref30.bmi", {"-o", (dir / "cs30.toml").string()}).code ==
+          0);
   const Model m30 = load_model((dir / "cs30.toml").string());
   const double p = 10, k11 = 2574800000.0, k15 = -22532500000.0, k55 = 262912300000.0;
   CHECK(std::abs(m30.soil.base.stiffness.a15 / (k15 - p * k11) - 1) < 1e-14);

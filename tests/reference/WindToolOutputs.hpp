@@ -11,6 +11,7 @@
 //     5e-5), each pair assigned to the state whose displacement entry dominates its eigenvector.
 #include <Eigen/Dense>
 #include <cmath>
+#include <complex>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -79,14 +80,22 @@ inline Eigen::MatrixXd lin_state_matrix(const std::string& path) {
 /// |lambda| / (2 pi) of the eigenpair of A whose eigenvector's displacement part (the first n/2 states)
 /// is dominated by `state` (0-based), the largest such share over all pairs.
 inline double lin_frequency_of_state(const Eigen::MatrixXd& A, int state) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A);
-  const int n = static_cast<int>(A.rows()) / 2;
+  // Eigenvalues only (Eigen's eigenvector path trips GCC 12's -Wuse-after-free in its own headers), then
+  // each eigenvector by one inverse-iteration solve of (A - lambda 1) x = b, lambda moved off by 1e-10.
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+  const Eigen::Index n = A.rows() / 2;
+  const Eigen::MatrixXcd Ac = A.cast<std::complex<double>>();
+  const Eigen::VectorXcd b = Eigen::VectorXcd::Ones(A.rows());
   double best = -1, f = 0;
-  for (int k = 0; k < A.rows(); ++k) {
-    const auto v = es.eigenvectors().col(k).head(n);
+  for (Eigen::Index k = 0; k < A.rows(); ++k) {
+    const std::complex<double> lambda = es.eigenvalues()(k);
+    if (lambda.imag() <= 0) continue;
+    const std::complex<double> shift = lambda * (1.0 + 1e-10);
+    Eigen::MatrixXcd S = Ac;
+    S.diagonal().array() -= shift;
+    const Eigen::VectorXcd v = S.partialPivLu().solve(b).head(n);
     const double share = std::abs(v(state)) / v.norm();
-    if (es.eigenvalues()(k).imag() > 0 && share > best)
-      best = share, f = std::abs(es.eigenvalues()(k)) / (2 * M_PI);
+    if (share > best) best = share, f = std::abs(lambda) / (2 * M_PI);
   }
   return f;
 }
