@@ -56,7 +56,7 @@ void read_base_support(const TomlReader& r, Soil& soil) {
         throw InputError(label, k, r.show_key(k), "needs soil.base_stiffness = [[K11, K15], [K15, K55]]");
     return;
   }
-  for (const char* k : {"soil.shear_modulus", "soil.poisson_ratio", "soil.foundation_radius"})
+  for (const char* k : {"soil.shear_modulus", "soil.poisson_ratio", "soil.foundation_radius", "soil.density"})
     if (r.has(k))
       throw InputError(label, k, r.show_key(k),
                        "give either the half-space soil (shear_modulus, poisson_ratio, foundation_radius) or "

@@ -16,6 +16,7 @@ BaseLoadRows base_load_rows(const TimeDomainModel& td, const SoilSprings& soil) 
   r.note =
       "soil reactions k2 W(0) + c_x W'(0)_t and k4 W'(0) + c_r W'(0)_t (constant dashpots of "
       "[damping] soil_dashpots, if any)";
+  if (soil.matrix) r.note += "; with the base matrix K15 couples them and soil.base_damping adds its C";
   if (td.foundation && td.foundation->P.rows() > 0)
     r.note += "; the internal-mass memory force of soil_model = \"veletsos-verbic\" is not included";
   return r;

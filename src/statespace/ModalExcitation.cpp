@@ -22,7 +22,9 @@ void assemble_loads(const Scenario& sc, const std::function<Eigen::RowVectorXd(d
       col = column(l.z).transpose();
     } else {
       if (!td.heave)
-        throw InputError(sc.source_file, "load.direction", "\"vertical\"", "a rigid soil has no heave");
+        throw InputError(
+            sc.source_file, "load.direction", "\"vertical\"",
+            "this soil has no heave freedom (rigid, or soil.base_stiffness without vertical_stiffness)");
       col[td.modes] = 1.0;
     }
     const Eigen::Index p = td.system.F.cols();
@@ -78,7 +80,10 @@ void assemble_initial_state(const Scenario& sc, const Eigen::MatrixXd& frozen_M,
     const Eigen::MatrixXd Mr = td.Phi.transpose() * frozen_M * td.Phi;
     td.q0.head(keep) = Mr.ldlt().solve(td.Phi.transpose() * frozen_M * full);
   } else if (init.kind == InitialKind::Heave) {
-    if (!td.heave) throw InputError(sc.source_file, "initial.kind", "\"heave\"", "a rigid soil has no heave");
+    if (!td.heave)
+      throw InputError(
+          sc.source_file, "initial.kind", "\"heave\"",
+          "this soil has no heave freedom (rigid, or soil.base_stiffness without vertical_stiffness)");
     td.q0[keep] = init.value;
   }
 }
