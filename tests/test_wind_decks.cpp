@@ -335,3 +335,25 @@ TEST_CASE("BModes tower-support block: CS_Monopile's mudline matrix becomes soil
   CHECK(std::abs(m30.soil.base.stiffness.a15 / (k15 - p * k11) - 1) < 1e-14);
   CHECK(std::abs(m30.soil.base.stiffness.a55 / (k55 - 2 * p * k15 + p * p * k11) - 1) < 1e-14);
 }
+
+TEST_CASE("ElastoDyn tuners are warned in one line each; the imported direction reaches eigen's report",
+          "[import][decks]") {
+  const fs::path dir = import_nrel5mw("tuned");
+  const fs::path tower = dir / "5MW_Baseline" / "NRELOffshrBsline5MW_Onshore_ElastoDyn_Tower.dat";
+  std::string text = cli_run::read_file(tower);
+  text = cli_run::replaced(text, "          1   FAStTunr(1)", "       1.05   FAStTunr(1)");
+  const fs::path tuned = dir / "5MW_Baseline" / "tuned_tower.dat";
+  std::ofstream(tuned) << text;
+  const auto r = cli_run::run("import elastodyn", tuned,
+                              {"--main", (dir / "linearization_outputs" / "ws00.0_ED.dat").string(), "-o",
+                               (dir / "tuned.toml").string()});
+  REQUIRE(r.code == 0);
+  CHECK(r.err.find("warning: " + tuned.string() +
+                   ": FAStTunr(1) = 1.05 tunes ElastoDyn's assumed-mode stiffness") != std::string::npos);
+  const auto e = cli_run::run("eigen", dir / "tuned-ss.toml", {"--json"});
+  REQUIRE(e.code == 0);
+  CHECK(e.out.find("\"direction\": \"side-side\"") != std::string::npos);
+  const auto t = cli_run::run("eigen", dir / "tuned-fa.toml");
+  REQUIRE(t.code == 0);
+  CHECK(t.out.find("\ndirection: fore-aft (tower.direction)\n") != std::string::npos);
+}
