@@ -336,7 +336,7 @@ TEST_CASE("BModes tower-support block: CS_Monopile's mudline matrix becomes soil
   CHECK(std::abs(m30.soil.base.stiffness.a55 / (k55 - 2 * p * k15 + p * p * k11) - 1) < 1e-14);
 }
 
-TEST_CASE("ElastoDyn tuners are warned in one line each; the imported direction reaches eigen's report",
+TEST_CASE("ElastoDyn tuners are warned in one line each, and the imported direction reaches eigen's report",
           "[import][decks]") {
   const fs::path dir = import_nrel5mw("tuned");
   const fs::path tower = dir / "5MW_Baseline" / "NRELOffshrBsline5MW_Onshore_ElastoDyn_Tower.dat";
