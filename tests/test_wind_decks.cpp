@@ -13,6 +13,7 @@
 
 #include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
+#include "reference/AssumedModes.hpp"
 #include "reference/WindToolOutputs.hpp"
 #include "support/CliRun.hpp"
 
@@ -198,11 +199,29 @@ TEST_CASE("NREL 5-MW onshore: first fore-aft and side-side frequencies against O
   CHECK(std::abs(of_ss - 0.3141) < 5e-5);
   // Side-side: the same physics (locked rotor; the drivetrain mode, ~0.75 Hz, lies above SS1).
   CHECK(std::abs(ss / of_ss - 1) < 0.005);
-  // Fore-aft: 2.5 % below. ElastoDyn represents the tower by two assumed polynomial shapes (a Rayleigh-Ritz
-  // upper bound) and its FA1 is strongly coupled with the blades' flap (the eigenvector holds more blade flap
-  // than tower bending); monotower's blades are rigid. README states the measured difference.
+  // Fore-aft: 2.5 % below. The two causes, separated: ElastoDyn's two assumed shapes (the tower file's
+  // TwFAM1Sh, TwFAM2Sh) on the same imported tower and top body, by Rayleigh-Ritz (tests/reference/
+  // AssumedModes.hpp), lie above monotower's converged beam (an upper bound, as it must) by about 3.4 %;
+  // OpenFAST's FA1 lies below that estimate by the blades' flap flexibility (its eigenvector holds more
+  // blade flap than tower bending), which monotower's rigid rotor does not have.
   CHECK(fa < of_fa);
   CHECK(std::abs(fa / of_fa - 1) < 0.03);
+  const Model m = load_model((dir / "lin-fa.toml").string());
+  reference::AssumedModeTower t;
+  t.length = m.tower.length, t.gravity = m.environment.gravity;
+  t.top_mass = m.top_body.mass, t.top_cg = m.top_body.centre_of_gravity, t.top_inertia = m.top_body.inertia;
+  for (std::size_t i = 0; i < m.tower.sections.z.size(); ++i) {
+    t.fraction.push_back(m.tower.sections.z[i] / m.tower.length);
+    t.mass_per_length.push_back(m.tower.sections.mass_per_length[i]);
+    t.bending_stiffness.push_back(m.tower.sections.bending_stiffness[i]);
+  }
+  t.shapes = {{{0.7004, 2.1963, -5.6202, 6.2275, -2.504}, {-70.5319, -63.7623, 289.737, -176.513, 22.0706}}};
+  const double rr = reference::assumed_mode_frequencies(t)[0];
+  std::cout << "NREL 5-MW FA1 by ElastoDyn's assumed shapes on rigid blades: " << rr << " Hz ("
+            << 100 * (rr / fa - 1) << " % above monotower, OpenFAST " << 100 * (of_fa / rr - 1)
+            << " % from it)\n";
+  CHECK(rr > fa);                           // Rayleigh-Ritz is an upper bound
+  CHECK(std::abs(of_fa / rr - 1) < 0.012);  // the rest: blade flexibility, about 1 %
 }
 
 namespace {
