@@ -47,13 +47,14 @@ void read_sections(const Deck& d, bool fa, const Multipliers& mult, double lengt
     t.rotary_inertia.push_back(mult.inertia * (fa ? c[4] : c[5]));
     t.bending_stiffness.push_back(mult.stiffness * (fa ? c[6] : c[7]));
     rows.push_back(i);
-    if (!fa && c[7] != c[6] && !edge_differs)
-      edge_differs = true,
+    if (!fa && c[7] != c[6] && !edge_differs) {
+      edge_differs = true;
       t.warnings.push_back(
           d.path() + ": " + Deck::line_key(i) +
           ": edge_stff differs from flp_stff; BModes v3.00 uses flp_stff for both directions "
           "of a tower (BModes.f90, the tower branch of its section loop): side-side here "
           "takes edge_stff as the file says");
+    }
   }
   if (fraction.size() < count)
     throw InputError(d.path(), Deck::line_key(n->line) + " n_secs", n->text,
