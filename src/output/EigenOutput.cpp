@@ -24,6 +24,7 @@ void print_eigen_table(std::ostream& os, const EigenReport& r) {
   const bool est = r.errors.present;
   os << fmt::format("monotower eigen: {}   (external: {}, internal: {}; Q = {})\n", r.name, r.hydro_external,
                     r.hydro_internal, r.basis_size);
+  if (!r.direction.empty()) os << "  direction: " << r.direction << " (tower.direction)\n";
   if (!r.basis_note.empty()) os << "  " << r.basis_note << "\n";
   if (est) os << "  est. error: relative, against a richer discretisation (" << r.errors.richer << ")\n";
   os << "\nStructural eigenperiods (57), sloshing neglected; mode scaled to max|W| = 1 m\n";
@@ -76,6 +77,8 @@ void print_eigen_table(std::ostream& os, const EigenReport& r) {
     os << fmt::format("  k2 (horizontal)                {:>14.6e} N/m\n", r.soil.horizontal);
     os << fmt::format("  k3 (vertical)                  {:>14.6e} N/m\n", r.soil.vertical);
     os << fmt::format("  k4 (rocking)                   {:>14.6e} N m/rad\n", r.soil.rocking);
+    if (r.soil.matrix)
+      os << fmt::format("  K15 (coupling, base matrix)    {:>14.6e} N/rad\n", r.soil.coupling);
   }
 }
 
@@ -91,9 +94,11 @@ std::string eigen_report_json(const EigenReport& r) {
   soil.add("rigid", r.soil.rigid)
       .add("k2", r.soil.horizontal)
       .add("k3", r.soil.vertical)
-      .add("k4", r.soil.rocking);
+      .add("k4", r.soil.rocking)
+      .add("k15", r.soil.coupling);
   JsonObject o;
   o.add("name", r.name)
+      .add("direction", r.direction)
       .add("hydro", hydro)
       .add("structural_periods", ts)
       .add("structural_descriptions", desc)

@@ -1,5 +1,5 @@
 #pragma once
-// The IEA-15-240-RWT tower table (tests/data/iea15-tower/README.md) as a monotower model, with its station
+// The IEA-15-240-RWT tower table (tests/data/README.md: ptrbortolotti/IEA15_BModes, RNAoff) as a monotower model, with its station
 // pairs moved to a chosen gap, and the independent Hermite FE of it (tests/reference/HermiteBeam, long
 // double): shared by tests/test_basis_robustness.cpp and tests/test_error_estimate.cpp.
 #include <fstream>
@@ -14,12 +14,12 @@
 
 namespace test_support::iea15 {
 
-// The IEA-15 tower table (tests/data/iea15-tower/README.md): sec_loc, mass_den, flp_stff.
+// The IEA-15 tower table (tests/data/README.md: ptrbortolotti/IEA15_BModes, RNAoff): sec_loc, mass_den, flp_stff.
 struct Table {
   std::vector<double> z, m, ei;
 };
 inline Table iea15_table(double length) {
-  std::ifstream in(std::string(MONOTOWER_SOURCE_DIR) + "/tests/data/iea15-tower/BModes_tower_prop.dat");
+  std::ifstream in(std::string(MONOTOWER_SOURCE_DIR) + "/tests/data/iea15-bmodes/RNAoff/BModes_tower_prop.dat");
   std::string line;
   for (int i = 0; i < 5; ++i) std::getline(in, line);  // title, n_secs, blank, header, units
   Table t;
