@@ -19,7 +19,9 @@
 #   waves        hydro scenario          wave spectra, components, elevation records, force synthesis
 #   timedomain   core                    kernels, convolution, state-space fit, CVODE/IDA (no tower physics)
 #   statespace   eigen scenario timedomain waves   the truncated modal ODE (+ the wave input)
-#   output       statespace              HDF5/CSV/JSON writers (write, never compute)
+#   exchange     eigen timedomain        the database in the DOFs of WAMIT/BEMIO/Capytaine files (rigid 6 +
+#                                        generalised modes, K(t)), the foreign tables and the comparison (issue 22)
+#   output       statespace exchange     HDF5/CSV/JSON writers (write, never compute)
 #   spectral     output                  FFT, matrix pencil, verify
 #   campaign     spectral                samples of a campaign file through eigen or simulate + verify;
 #                                        MPI (optional) only in campaign/Transport.cpp
@@ -54,7 +56,8 @@ monotower_stage(scenario STAGES model)
 monotower_stage(waves STAGES hydro scenario PACKAGES PkgConfig::FFTW3 hdf5::hdf5_cpp hdf5::hdf5)
 monotower_stage(timedomain STAGES core PACKAGES SUNDIALS::cvode SUNDIALS::ida fmt::fmt)
 monotower_stage(statespace STAGES eigen loads scenario timedomain waves PACKAGES PkgConfig::FFTW3)
-monotower_stage(output STAGES statespace PACKAGES hdf5::hdf5_cpp hdf5::hdf5)
+monotower_stage(exchange STAGES eigen timedomain)
+monotower_stage(output STAGES statespace exchange PACKAGES hdf5::hdf5_cpp hdf5::hdf5 hdf5::hdf5_hl)
 monotower_stage(spectral STAGES output PACKAGES PkgConfig::FFTW3)
 monotower_stage(campaign STAGES spectral)
 # MPI is optional (campaign runs share samples among ranks); Debian's OpenMPI comes with libsundials-dev.

@@ -28,6 +28,8 @@ void register_verify(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_import(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_campaign(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_rao(CLI::App& app, std::vector<CommandRunner>& runners);
+void register_export(CLI::App& app, std::vector<CommandRunner>& runners);
+void register_compare_hydro(CLI::App& app, std::vector<CommandRunner>& runners);
 /// The spectral check of a simulate output file, printed (VerifyCommand.cpp; simulate --verify uses it):
 /// 0 on a pass; throws CheckFailed (exit 1) on a failed or missing mode, InputError on bad input.
 int run_verify(const std::string& file, const spectral::VerifyRequest& request, bool json);
@@ -50,6 +52,8 @@ inline void register_commands(CLI::App& app, std::vector<CommandRunner>& runners
   register_import(app, runners);
   register_campaign(app, runners);
   register_rao(app, runners);
+  register_export(app, runners);
+  register_compare_hydro(app, runners);
 }
 
 }  // namespace monotower

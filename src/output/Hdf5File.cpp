@@ -1,6 +1,7 @@
 #include "output/Hdf5File.hpp"
 
 #include <H5Cpp.h>
+#include <H5DSpublic.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -145,6 +146,36 @@ void Hdf5File::write_strings(const std::string& name, const std::vector<std::str
   if (!ptrs.empty()) ds.write(ptrs.data(), type);
   put_string_attribute(ds, "units", "1");
   if (!description.empty()) put_string_attribute(ds, "description", description);
+}
+
+void Hdf5File::write_array(const std::string& name, const std::vector<std::size_t>& dims,
+                           const std::vector<double>& data, const std::string& units,
+                           const std::string& description) {
+  ensure_groups(name);
+  if (file_->nameExists(name)) file_->unlink(name);
+  std::vector<hsize_t> d(dims.begin(), dims.end());
+  std::size_t count = 1;
+  for (std::size_t n : dims) count *= n;
+  if (count != data.size())
+    throw NumericalError(name + ": " + std::to_string(data.size()) + " values for " + std::to_string(count));
+  H5::DataSpace space =
+      d.empty() ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(static_cast<int>(d.size()), d.data());
+  H5::DataSet ds = file_->createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  if (!data.empty()) ds.write(data.data(), H5::PredType::NATIVE_DOUBLE);
+  put_string_attribute(ds, "units", units);
+  if (!description.empty()) put_string_attribute(ds, "description", description);
+}
+
+void Hdf5File::make_dimension_scale(const std::string& name, const std::string& dimension) {
+  H5::DataSet ds = file_->openDataSet(name);
+  if (H5DSset_scale(ds.getId(), dimension.c_str()) < 0)
+    throw NumericalError(path_ + ": " + name + " cannot be made a dimension scale");
+}
+
+void Hdf5File::attach_dimension(const std::string& variable, const std::string& scale, unsigned axis) {
+  H5::DataSet v = file_->openDataSet(variable), s = file_->openDataSet(scale);
+  if (H5DSattach_scale(v.getId(), s.getId(), axis) < 0)
+    throw NumericalError(path_ + ": " + scale + " cannot be attached to " + variable);
 }
 
 void Hdf5File::create_table(const std::string& name, std::size_t rows, std::size_t cols,
@@ -295,6 +326,43 @@ std::vector<std::string> Hdf5Reader::read_strings(const std::string& name) const
   } catch (const H5::Exception& e) {
     throw InputError(path_, name, "(unreadable)", "cannot be read as strings: " + e.getDetailMsg());
   }
+}
+
+std::vector<double> Hdf5Reader::read_array(const std::string& name, std::vector<std::size_t>& dims) const {
+  if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
+  try {
+    H5::DataSet ds = file_->openDataSet(name);
+    if (ds.getTypeClass() != H5T_FLOAT && ds.getTypeClass() != H5T_INTEGER)
+      throw InputError(path_, name, "(not numeric)", "must be a numeric dataset");
+    H5::DataSpace sp = ds.getSpace();
+    const int rank = sp.getSimpleExtentNdims();
+    std::vector<hsize_t> d(static_cast<std::size_t>(rank));
+    if (rank > 0) sp.getSimpleExtentDims(d.data());
+    dims.assign(d.begin(), d.end());
+    std::vector<double> out(static_cast<std::size_t>(sp.getSimpleExtentNpoints()));
+    if (!out.empty()) ds.read(out.data(), H5::PredType::NATIVE_DOUBLE);
+    return out;
+  } catch (const H5::Exception& e) {
+    throw InputError(path_, name, "(unreadable)", "cannot be read as numbers: " + e.getDetailMsg());
+  }
+}
+
+std::vector<std::string> Hdf5Reader::dimension_names(const std::string& name) const {
+  if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
+  H5::DataSet ds = file_->openDataSet(name);
+  const int rank = ds.getSpace().getSimpleExtentNdims();
+  std::vector<std::string> names(static_cast<std::size_t>(rank));
+  for (int axis = 0; axis < rank; ++axis) {
+    std::string found;
+    auto visit = [](hid_t, unsigned, hid_t scale, void* data) -> herr_t {
+      char buf[256] = {0};
+      if (H5DSget_scale_name(scale, buf, sizeof buf) > 0) *static_cast<std::string*>(data) = buf;
+      return 1;  // the first scale of the axis
+    };
+    H5DSiterate_scales(ds.getId(), static_cast<unsigned>(axis), nullptr, visit, &found);
+    names[static_cast<std::size_t>(axis)] = found;
+  }
+  return names;
 }
 
 std::string Hdf5Reader::attribute_string(const std::string& object, const std::string& key) const {

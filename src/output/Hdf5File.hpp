@@ -43,6 +43,14 @@ class Hdf5File {
              const std::string& description = "");
   void write_strings(const std::string& name, const std::vector<std::string>& data,
                      const std::string& description = "");
+  /// A dataset of any rank (dims empty: a scalar), data in C (row-major) order.
+  void write_array(const std::string& name, const std::vector<std::size_t>& dims,
+                   const std::vector<double>& data, const std::string& units,
+                   const std::string& description = "");
+  /// HDF5 dimension scales (as netCDF-4 writes its dimensions): `name` becomes the scale of dimension
+  /// `dimension`; attach_dimension makes it the scale of axis `axis` of dataset `variable`.
+  void make_dimension_scale(const std::string& name, const std::string& dimension);
+  void attach_dimension(const std::string& variable, const std::string& scale, unsigned axis);
   /// A rows x cols dataset filled row by row (streamed: chunks of rows, fill value NaN), e.g. the samples
   /// of a campaign, so that the writer never holds the whole table.
   void create_table(const std::string& name, std::size_t rows, std::size_t cols, const std::string& units,
@@ -76,6 +84,10 @@ class Hdf5Reader {
   /// Rows first .. first + count - 1 of a 2-D dataset (streamed reading of a large table).
   Eigen::MatrixXd read_rows(const std::string& name, std::size_t first, std::size_t count) const;
   std::vector<std::string> read_strings(const std::string& name) const;
+  /// A numeric dataset of any rank, in C order, with its dimensions.
+  std::vector<double> read_array(const std::string& name, std::vector<std::size_t>& dims) const;
+  /// The names of the dimension scales attached to each axis ("" where none).
+  std::vector<std::string> dimension_names(const std::string& name) const;
   std::string attribute_string(const std::string& object, const std::string& key) const;
   double attribute_double(const std::string& object, const std::string& key) const;
   std::string units(const std::string& name) const { return attribute_string(name, "units"); }
