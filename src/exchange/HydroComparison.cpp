@@ -31,6 +31,8 @@ std::string exchange_units(const std::string& quantity, const ExchangeDof& i, co
 
 namespace {
 const double kNan = std::numeric_limits<double>::quiet_NaN();
+// B below 1e-3 omega A is the solver's rounding (HydroDatabaseOptions::floor_damping): the scale's floor.
+constexpr double kDampingFloor = 1e-3;
 
 // One comparison row over frequency indices [a, b) of the peer (mono at the same indices).
 template <class Entry, class Scale>
@@ -66,7 +68,7 @@ std::vector<ComparisonRow> compare_hydro(const ForeignHydro& peer, const Exchang
   }
   std::vector<ComparisonRow> out;
   auto mat_rows = [&](const std::string& q, const std::vector<Eigen::MatrixXd>& P,
-                      const std::vector<Eigen::MatrixXd>& M) {
+                      const std::vector<Eigen::MatrixXd>& M, double floor) {
     for (const auto& [pi, mi] : map)
       for (const auto& [pj, mj] : map) {
         if (pj < pi) continue;  // symmetric: the upper triangle (the peer's lower one is compared too)
@@ -84,7 +86,10 @@ std::vector<ComparisonRow> compare_hydro(const ForeignHydro& peer, const Exchang
                              d2 = std::abs(P[k](pj, pi) - M[k](mj, mi));
                 return std::isnan(d1) ? d2 : std::isnan(d2) ? d1 : std::max(d1, d2);
               },
-              [&](std::size_t k) { return std::sqrt(std::abs(M[k](mi, mi) * M[k](mj, mj))); });
+              [&](std::size_t k) {
+                const double a = std::sqrt(std::abs(mono.added_mass[k](mi, mi) * mono.added_mass[k](mj, mj)));
+                return std::max(std::sqrt(std::abs(M[k](mi, mi) * M[k](mj, mj))), floor * peer.omega[k] * a);
+              });
           r.dof_i = mono.dofs[mi].name;
           r.dof_j = mono.dofs[mj].name;
           r.units = exchange_units(q, mono.dofs[mi], &mono.dofs[mj]);
@@ -92,8 +97,8 @@ std::vector<ComparisonRow> compare_hydro(const ForeignHydro& peer, const Exchang
         }
       }
   };
-  mat_rows("A", peer.added_mass, mono.added_mass);
-  mat_rows("B", peer.damping, mono.damping);
+  mat_rows("A", peer.added_mass, mono.added_mass, 0.0);
+  mat_rows("B", peer.damping, mono.damping, kDampingFloor);
   if (!peer.excitation.empty())
     for (const auto& [pi, mi] : map) {
       bool any = false;

@@ -3,7 +3,8 @@
 // output/ExchangeFiles.hpp into ForeignHydro, SI and e^{-i omega t}) against monotower's ExchangeTable at
 // the same frequencies: per DOF pair and frequency band the largest difference, its scale and their ratio.
 //   A_ij, B_ij:  max_band |peer - monotower|, scale max_band sqrt(|m_ii m_jj|) (monotower's diagonal, so
-//                that a coupling term is judged against the terms it couples)
+//                that a coupling term is judged against the terms it couples); for B at least
+//                1e-3 omega sqrt(|A_ii A_jj|) (the database's damping floor: below it B is rounding noise)
 //   X_i:         max_band |peer - monotower| (complex), scale max_band |X_i| (monotower)
 //   A(0), A(inf) (when the file has them): the same, one "band" each.
 #include <Eigen/Dense>

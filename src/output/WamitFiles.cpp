@@ -32,10 +32,11 @@ ExchangeDof wamit_dof(int index) {
 
 }  // namespace
 
+// Periods with 15 digits: the frequency read back is the exported one to 1e-15 (a coefficient read back is
+// compared at the same omega, not one 5e-10 away).
 std::string wamit_period(double omega) {
-  if (omega == 0) return number(-1.0);
-  if (std::isinf(omega)) return number(0.0);
-  return number(2 * kPi / omega);
+  const double per = omega == 0 ? -1.0 : std::isinf(omega) ? 0.0 : 2 * kPi / omega;
+  return fmt::format("{:22.14E}", per);
 }
 
 std::vector<std::string> write_wamit(const ExchangeTable& t, const std::string& root, double ulen) {
@@ -111,6 +112,27 @@ ForeignHydro read_wamit(const std::string& path, double rho, double g, double ul
     rows[w].push_back({int(v[1]), int(v[2]), v[3], v.size() == 5 ? v[4] : 0.0});
     nmax = std::max({nmax, int(v[1]), int(v[2])});
   }
+  // The .3 rows of heading 0 (its DOFs count too: .1 leaves out DOFs whose coefficients are all 0).
+  struct Row3 {
+    int line, i;
+    double omega;
+    std::complex<double> x;
+  };
+  std::vector<Row3> rows3;
+  std::ifstream in3(root + ".3");
+  for (int ln = 1; in3 && std::getline(in3, line); ++ln) {
+    std::istringstream ss(line);
+    std::vector<double> v;
+    double x;
+    while (ss >> x) v.push_back(x);
+    if (v.empty()) continue;
+    if (v.size() != 7 || v[2] < 1 || v[2] > 10000)
+      throw InputError(root + ".3", fmt::format("line {}", ln), "\"" + line + "\"",
+                       "need PER BETA I |X| phase Re Im (WAMIT .3)");
+    if (std::abs(v[1]) > 1e-9 || v[0] <= 0) continue;  // heading 0 only
+    rows3.push_back({ln, int(v[2]), 2 * kPi / v[0], {v[5], v[6]}});
+    nmax = std::max(nmax, int(v[2]));
+  }
   for (int k = 1; k <= nmax; ++k) f.dof_names.push_back(wamit_dof(k).name);
   const Eigen::MatrixXd nan = Eigen::MatrixXd::Constant(nmax, nmax, kNan);
   for (const auto& [w, entries] : rows) {
@@ -130,28 +152,16 @@ ForeignHydro read_wamit(const std::string& path, double rho, double g, double ul
       f.damping.push_back(B);
     }
   }
-  std::ifstream in3(root + ".3");
-  if (in3) {
+  if (!rows3.empty()) {
     f.source += ", " + root + ".3";
     f.excitation.assign(f.omega.size(), Eigen::VectorXcd::Constant(nmax, std::complex<double>(kNan, kNan)));
-    for (int ln = 1; std::getline(in3, line); ++ln) {
-      std::istringstream ss(line);
-      std::vector<double> v;
-      double x;
-      while (ss >> x) v.push_back(x);
-      if (v.empty()) continue;
-      if (v.size() != 7 || v[2] < 1)
-        throw InputError(root + ".3", fmt::format("line {}", ln), "\"" + line + "\"",
-                         "need PER BETA I |X| phase Re Im (WAMIT .3)");
-      if (std::abs(v[1]) > 1e-9 || v[0] <= 0 || int(v[2]) > nmax) continue;  // heading 0 only
-      const double w = 2 * kPi / v[0];
+    for (const Row3& e : rows3) {
       std::size_t k = 0;
-      while (k < f.omega.size() && std::abs(f.omega[k] - w) > 1e-12 * w) ++k;
+      while (k < f.omega.size() && std::abs(f.omega[k] - e.omega) > 1e-12 * e.omega) ++k;
       if (k == f.omega.size())
-        throw InputError(root + ".3", fmt::format("line {}", ln), fmt::format("PER = {}", v[0]),
+        throw InputError(root + ".3", fmt::format("line {}", e.line), fmt::format("omega = {}", e.omega),
                          "a period that " + root + ".1 does not have (both files of one run)");
-      const int i = int(v[2]);
-      f.excitation[k](i - 1) = std::conj(std::complex<double>(v[5], v[6])) * s.force(wamit_dof(i));
+      f.excitation[k](e.i - 1) = std::conj(e.x) * s.force(wamit_dof(e.i));  // to e^{-i omega t}
     }
   }
   return f;
