@@ -134,7 +134,7 @@ TEST_CASE("export: the uniform cylinder's .3 file equals MacCamy-Fuchs in WAMIT'
 }
 
 TEST_CASE(
-    "export: the PER = -1 and PER = 0 rows are A(0), A(inf); the reference point moves as a change of "
+    "export: the PER = -1 and PER = 0 rows are A(0) and A(inf) and the reference point moves as a change of "
     "coordinates",
     "[exchange]") {
   const Cylinder c;
@@ -179,7 +179,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("export --modes all: modes 7+ are the flexible basis functions; own readers round-trip",
+TEST_CASE("export --modes all: modes 7+ are the flexible basis functions and the own readers round-trip",
           "[exchange]") {
   const Cylinder c;
   const BeamBasis basis(c.model);
