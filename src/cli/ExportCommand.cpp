@@ -76,6 +76,9 @@ int run_export(const ExportArgs& a) {
       "({} m above the seabed); wave heading 0 along x (monotower's motion plane)\n",
       number_text(a.exchange.ulen), a.format == "wamit" ? "" : " (WAMIT only; this file is dimensional)",
       number_text(a.exchange.reference_z), number_text(model.environment.sea_depth + a.exchange.reference_z));
+  std::cout << fmt::format(
+      "displaced volume {:.6g} m^3 (HydroDyn PtfmVol0), centre of buoyancy z = {:.6g} m\n",
+      t.displaced_volume, t.buoyancy_centre_z);
   std::cout << fmt::format("time factor {}; {}; database key {} from {}, {} fresh solves\n",
                            a.format == "capytaine" ? "e^{-i omega t} (Capytaine)" : "e^{+i omega t} (WAMIT)",
                            t.heave_note, hydro.database->key(), hydro.origin, hydro.database->fresh_solves());
