@@ -106,10 +106,15 @@ void write_bemio(const ExchangeTable& t, const std::string& path, const Exchange
   f.write_array(hc + "excitation/mag", {N, 1, nf}, mag, units, "Magnitude of excitation force / (rho g)");
   f.write_array(hc + "excitation/phase", {N, 1, nf}, ph, "rad",
                 "Phase angle of excitation force (WAMIT's convention)");
+  write_exchange_attributes(f, info, t.reference_z);
+  f.commit();
+}
+
+void write_exchange_attributes(Hdf5File& f, const ExchangeFileInfo& info, double reference_z) {
   f.attribute("/", "software", info.software);
   f.attribute("/", "model_file", info.model_file);
-  f.attribute("/", "reference_point_z", t.reference_z);
-  f.commit();
+  f.attribute("/", "body_name", info.model_name);
+  f.attribute("/", "reference_point_z", reference_z);
 }
 
 ForeignHydro read_bemio(const std::string& path) {

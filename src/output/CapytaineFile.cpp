@@ -85,12 +85,9 @@ void write_capytaine(const ExchangeTable& t, const std::string& path, const Exch
   f.attach_dimension("/hydrostatic_stiffness", "/influenced_dof", 0);
   f.attach_dimension("/hydrostatic_stiffness", "/radiating_dof", 1);
   f.attribute("/hydrostatic_stiffness", "coordinates", "g rho water_depth forward_speed");
-  f.attribute("/", "software", info.software);
-  f.attribute("/", "model_file", info.model_file);
-  f.attribute("/", "body_name", info.model_name);
+  write_exchange_attributes(f, info, t.reference_z);
   f.attribute("/", "time_convention",
               "Re{X e^{-i omega t}} (Capytaine's), the wave elevation Re{e^{-i omega t}} at x = 0");
-  f.attribute("/", "reference_point_z", t.reference_z);
   f.commit();
 }
 

@@ -34,6 +34,10 @@ struct ExchangeFileInfo {
   std::string software = "monotower";
 };
 
+class Hdf5File;
+/// The root attributes both HDF5 layouts carry: software, model_file, body_name, reference_point_z.
+void write_exchange_attributes(Hdf5File& file, const ExchangeFileInfo& info, double reference_z);
+
 /// ROOT.1, ROOT.3, ROOT.hst; returns the paths written.
 std::vector<std::string> write_wamit(const ExchangeTable& table, const std::string& root, double ulen);
 void write_bemio(const ExchangeTable& table, const std::string& path, const ExchangeFileInfo& info);

@@ -256,18 +256,8 @@ bool Hdf5Reader::exists(const std::string& name) const {
 }
 
 std::vector<double> Hdf5Reader::read(const std::string& name) const {
-  if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
-  try {
-    H5::DataSet ds = file_->openDataSet(name);
-    if (ds.getTypeClass() != H5T_FLOAT && ds.getTypeClass() != H5T_INTEGER)
-      throw InputError(path_, name, "(not numeric)", "must be a numeric dataset");
-    H5::DataSpace sp = ds.getSpace();
-    std::vector<double> out(static_cast<std::size_t>(sp.getSimpleExtentNpoints()));
-    if (!out.empty()) ds.read(out.data(), H5::PredType::NATIVE_DOUBLE);
-    return out;
-  } catch (const H5::Exception& e) {
-    throw InputError(path_, name, "(unreadable)", "cannot be read as numbers: " + e.getDetailMsg());
-  }
+  std::vector<std::size_t> dims;
+  return read_array(name, dims);
 }
 
 Eigen::MatrixXd Hdf5Reader::read_matrix(const std::string& name) const {
