@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "core/Constants.hpp"
@@ -97,8 +98,8 @@ ForeignHydro read_capytaine(const std::string& path) {
   f.format = "capytaine";
   f.source = path;
   const std::vector<double> omega = r.read("/omega");
-  const std::vector<std::string> rad = r.read_strings("/radiating_dof"),
-                                 infl = r.read_strings("/influenced_dof");
+  const std::vector<std::string> rad = r.read_labels("/radiating_dof"),
+                                 infl = r.read_labels("/influenced_dof");
   if (rad != infl)
     throw InputError(path, "/radiating_dof", "differs from /influenced_dof", "the same DOFs both ways");
   f.dof_names = rad;
@@ -160,6 +161,16 @@ ForeignHydro read_capytaine(const std::string& path) {
 }
 
 ForeignHydro read_foreign_hydro(const std::string& path, double rho, double g, double ulen) {
+  {  // NetCDF-3 (classic, 64-bit offset) starts with "CDF\1" or "CDF\2" (Capytaine writes it without netCDF4)
+    std::ifstream in(path, std::ios::binary);
+    char magic[4] = {0, 0, 0, 0};
+    if (in.read(magic, 4) && magic[0] == 'C' && magic[1] == 'D' && magic[2] == 'F' &&
+        (magic[3] == 1 || magic[3] == 2))
+      throw InputError(
+          path, "(file)", "NetCDF-3 (classic)",
+          "need NetCDF-4 (HDF5): convert it with `nccopy -k nc4 FILE OUT.nc` (Debian netcdf-bin) or "
+          "xarray.open_dataset(FILE).to_netcdf(OUT, engine=\"h5netcdf\")");
+  }
   const bool h5 =
       path.size() > 3 && (path.rfind(".h5") == path.size() - 3 || path.rfind(".nc") == path.size() - 3);
   if (!h5) return read_wamit(path, rho, g, ulen);

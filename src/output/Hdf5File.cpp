@@ -318,6 +318,34 @@ std::vector<std::string> Hdf5Reader::read_strings(const std::string& name) const
   }
 }
 
+std::vector<std::string> Hdf5Reader::read_labels(const std::string& name) const {
+  if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
+  H5::DataSet ds = file_->openDataSet(name);
+  if (ds.getTypeClass() == H5T_STRING && ds.getStrType().isVariableStr()) return read_strings(name);
+  try {
+    H5::DataSpace sp = ds.getSpace();
+    const int rank = sp.getSimpleExtentNdims();
+    hsize_t dims[2] = {0, 1};
+    if (ds.getTypeClass() != H5T_STRING || rank < 1 || rank > 2)
+      throw InputError(path_, name, "(not text)",
+                       "must be a 1-D dataset of strings or a 2-D array of characters");
+    sp.getSimpleExtentDims(dims);
+    const std::size_t size = ds.getStrType().getSize(), width = size * (rank == 2 ? dims[1] : 1);
+    std::vector<char> buf(static_cast<std::size_t>(dims[0]) * width + 1, '\0');
+    if (dims[0] > 0) ds.read(buf.data(), ds.getStrType());
+    std::vector<std::string> out;
+    for (hsize_t i = 0; i < dims[0]; ++i) {
+      std::string t(buf.data() + i * width, width);
+      t = t.substr(0, t.find('\0'));
+      t.erase(t.find_last_not_of(' ') + 1);
+      out.push_back(t);
+    }
+    return out;
+  } catch (const H5::Exception& e) {
+    throw InputError(path_, name, "(unreadable)", "cannot be read as text: " + e.getDetailMsg());
+  }
+}
+
 std::vector<double> Hdf5Reader::read_array(const std::string& name, std::vector<std::size_t>& dims) const {
   if (!exists(name)) throw InputError(path_, name, "(missing)", "dataset not found in the file");
   try {

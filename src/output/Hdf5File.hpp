@@ -84,6 +84,9 @@ class Hdf5Reader {
   /// Rows first .. first + count - 1 of a 2-D dataset (streamed reading of a large table).
   Eigen::MatrixXd read_rows(const std::string& name, std::size_t first, std::size_t count) const;
   std::vector<std::string> read_strings(const std::string& name) const;
+  /// Labels written by other tools: variable-length strings, fixed-length strings or a 2-D array of
+  /// characters (netCDF's char variables), trailing NULs and blanks removed.
+  std::vector<std::string> read_labels(const std::string& name) const;
   /// A numeric dataset of any rank, in C order, with its dimensions.
   std::vector<double> read_array(const std::string& name, std::vector<std::size_t>& dims) const;
   /// The names of the dimension scales attached to each axis ("" where none).
