@@ -30,6 +30,22 @@ ExchangeDof wamit_dof(int index) {
   return d;
 }
 
+// The numbers of line `ln`; false for a blank line or WAMIT's optional text header (NUMHDR = 1, line 1).
+// Text anywhere else is bad input.
+bool numeric_row(const std::string& line, int ln, const std::string& file, const std::string& layout,
+                 std::vector<double>& v) {
+  std::istringstream ss(line);
+  v.clear();
+  double x;
+  while (ss >> x) v.push_back(x);
+  ss.clear();
+  std::string rest;
+  ss >> rest;
+  if (v.empty() && (rest.empty() || ln == 1)) return false;
+  if (!rest.empty()) throw InputError(file, fmt::format("line {}", ln), "\"" + line + "\"", "need " + layout);
+  return true;
+}
+
 }  // namespace
 
 // Periods with 15 digits: the frequency read back is the exported one to 1e-15 (a coefficient read back is
@@ -82,7 +98,6 @@ std::vector<std::string> write_wamit(const ExchangeTable& t, const std::string& 
 }
 
 ForeignHydro read_wamit(const std::string& path, double rho, double g, double ulen) {
-  namespace fs = std::filesystem;
   std::string root = path;
   for (const char* ext : {".1", ".3"})
     if (root.size() > 2 && root.compare(root.size() - 2, 2, ext) == 0) root = root.substr(0, root.size() - 2);
@@ -99,12 +114,9 @@ ForeignHydro read_wamit(const std::string& path, double rho, double g, double ul
   std::map<double, std::vector<Entry>> rows;  // by omega (0 and inf included)
   int nmax = 0;
   std::string line;
+  std::vector<double> v;
   for (int ln = 1; std::getline(in1, line); ++ln) {
-    std::istringstream ss(line);
-    std::vector<double> v;
-    double x;
-    while (ss >> x) v.push_back(x);
-    if (v.empty()) continue;
+    if (!numeric_row(line, ln, root + ".1", "PER I J Abar [Bbar] (WAMIT .1)", v)) continue;
     if (!(v.size() == 4 || v.size() == 5) || v[1] < 1 || v[2] < 1 || v[1] > 10000 || v[2] > 10000)
       throw InputError(root + ".1", fmt::format("line {}", ln), "\"" + line + "\"",
                        "need PER I J Abar [Bbar] (WAMIT .1)");
@@ -121,11 +133,7 @@ ForeignHydro read_wamit(const std::string& path, double rho, double g, double ul
   std::vector<Row3> rows3;
   std::ifstream in3(root + ".3");
   for (int ln = 1; in3 && std::getline(in3, line); ++ln) {
-    std::istringstream ss(line);
-    std::vector<double> v;
-    double x;
-    while (ss >> x) v.push_back(x);
-    if (v.empty()) continue;
+    if (!numeric_row(line, ln, root + ".3", "PER BETA I |X| phase Re Im (WAMIT .3)", v)) continue;
     if (v.size() != 7 || v[2] < 1 || v[2] > 10000)
       throw InputError(root + ".3", fmt::format("line {}", ln), "\"" + line + "\"",
                        "need PER BETA I |X| phase Re Im (WAMIT .3)");

@@ -1,15 +1,18 @@
 #!/usr/bin/python3
-"""compare-hydro on a real Capytaine file (issue 22; tests/data/capytaine-sphere, Capytaine 2.3.1, from
-WEC-Sim's BEMIO example, Apache 2.0).
+"""compare-hydro on real peer files (issue 22): a Capytaine 2.3.1 dataset (tests/data/capytaine-sphere) and
+a WAMIT run with NUMHDR headers (tests/data/wamit-cylinder), both from WEC-Sim's BEMIO examples, Apache 2.0.
 
-Run by CTest as /usr/bin/python3 tests/py/test_peer_capytaine_file.py MONOTOWER_BINARY (working directory:
-the repo). Checks:
+Run by CTest as /usr/bin/python3 tests/py/test_peer_files.py MONOTOWER_BINARY (working directory: the
+repo). Checks:
 - the file as stored (NetCDF-3, Capytaine without netCDF4): exit 2, one line naming the file and the
   conversion;
 - converted by xarray to NetCDF-4 (engine h5netcdf, every 20th frequency to keep the solves few): compare-hydro
   exits 0 and its CSV's peer columns are the file's own added_mass, radiation_damping (A_ij, B_ij by
   influenced/radiating dof name) and excitation_force (re + i im, heading 0): 1e-9 relative (the CSV's
   11 digits);
+- the WAMIT excerpt (text header line, PER = -1, 0 and three periods): compare-hydro exits 0 and its CSV's
+  peer columns are the .1/.3 numbers dimensionalised with the model's rho, g and ULEN = 1 (A = Abar rho L^k,
+  B = Bbar rho omega L^k, X = conj(Re + i Im) rho g L^m; 1e-9);
 - the model is the uniform bottom-mounted cylinder written here (small, quick); the printed differences are
   not a validation (a floating sphere is another body).
 """
@@ -109,8 +112,51 @@ def main():
         check(n > 0, "the CSV has %d rows" % n)
         check(errA < 1e-9 and errB < 1e-9 and errX < 1e-9,
               "the reader gives the file's A, B, X (%.1e, %.1e, %.1e)" % (errA, errB, errX))
+        check_wamit(run, model, tmp)
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
+
+
+def check_wamit(run, model, tmp):
+    root = "tests/data/wamit-cylinder/cyl"
+    out = os.path.join(tmp, "wamit.csv")
+    r = run("compare-hydro", model, root, "-o", out)
+    check(r.returncode == 0 and "(wamit: 3 frequencies" in r.stdout,
+          "compare-hydro reads the WAMIT excerpt (%s)" % (r.stderr.strip() or r.stdout.splitlines()[0]))
+    if r.returncode != 0:
+        return
+    rho, g = 1025.0, 9.81  # the model's
+    names = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
+    one, three = {}, {}
+    for line in open(root + ".1").read().splitlines()[1:]:  # line 1: WAMIT's header
+        t = line.split()
+        if float(t[0]) > 0:
+            w = 2 * np.pi / float(t[0])
+            # ULEN = 1: L^k = 1 whatever k
+            one[(round(w, 9), names[int(t[1]) - 1], names[int(t[2]) - 1])] = (
+                float(t[3]) * rho, float(t[4]) * rho * w)
+    for line in open(root + ".3").read().splitlines()[1:]:
+        t = line.split()
+        w = 2 * np.pi / float(t[0])
+        i = int(t[2])
+        three[(round(w, 9), names[i - 1])] = np.conj(complex(float(t[5]), float(t[6]))) * rho * g
+    err = 0.0
+    seen = 0
+    with open(out) as f:
+        for row in csv.DictReader(f):
+            w = round(float(row["omega"]), 9)
+            if row["quantity"] in ("A", "B"):
+                ref = one.get((w, row["dof_i"], row["dof_j"]))
+                if ref is None:
+                    continue
+                v = ref[0] if row["quantity"] == "A" else ref[1]
+                err = max(err, abs(float(row["peer_re"]) - v) / max(abs(v), 1e-30) if abs(v) > 1e-6 else 0.0)
+            else:
+                v = three[(w, row["dof_i"])]
+                err = max(err, abs(complex(float(row["peer_re"]), float(row["peer_im"])) - v) / max(abs(v), 1e-30)
+                          if abs(v) > 1e-6 else 0.0)
+            seen += 1
+    check(seen > 100 and err < 1e-9, "the WAMIT reader gives the file's numbers (%d values, %.1e)" % (seen, err))
 
 
 if __name__ == "__main__":
