@@ -34,11 +34,18 @@ using cd = std::complex<double>;
 namespace {
 constexpr double kRho = 1025.0, kG = 9.81, kPiT = 3.14159265358979323846;
 
+// One folder per process under the system's temporary directory, removed at exit.
 std::string temp_dir() {
-  const auto p =
-      std::filesystem::temp_directory_path() / ("monotower-test-exchange-" + std::to_string(getpid()));
-  std::filesystem::create_directories(p);
-  return p.string();
+  static const struct Folder {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("monotower-test-exchange-" + std::to_string(getpid()));
+    Folder() { std::filesystem::create_directories(path); }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  } folder;
+  return folder.path.string();
 }
 
 // K of omega^2 = g K tanh(K d) (Newton, from the deep-water guess).
