@@ -29,6 +29,8 @@ void register_verify(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_import(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_campaign(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_rao(CLI::App& app, std::vector<CommandRunner>& runners);
+void register_export(CLI::App& app, std::vector<CommandRunner>& runners);
+void register_compare_hydro(CLI::App& app, std::vector<CommandRunner>& runners);
 /// The checks `checks` of a simulate output file, printed (VerifyCommand.cpp): 0 on a pass; throws
 /// CheckFailed (exit 1) on a failed or missing mode, a still record or a failed wave row, InputError on
 /// bad input.
@@ -59,6 +61,8 @@ inline void register_commands(CLI::App& app, std::vector<CommandRunner>& runners
   register_import(app, runners);
   register_campaign(app, runners);
   register_rao(app, runners);
+  register_export(app, runners);
+  register_compare_hydro(app, runners);
 }
 
 }  // namespace monotower
