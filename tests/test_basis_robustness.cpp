@@ -22,7 +22,6 @@ using test_support::worst_relative;
 using namespace test_support::iea15;
 namespace beams = test_support::beams;
 
-
 TEST_CASE("IEA-15 tower: station pairs 1 mm, 1 um and 0 apart give the same periods (1e-6)", "[basis]") {
   // Reference 1: the same tower with exact steps (repeated z). Reference 2: the independent Hermite FE of
   // the stepped tower, 800 elements in long double (O(h^4): the first four periods to ~1e-9). Tolerance

@@ -34,7 +34,8 @@ EigenReport estimate(const Model& m, int modes) {
 // above `floor` (the accuracy of the reference), below 1e-6 where it is below.
 void check_estimate(const std::string& what, double t, double estimate, double t_true, double floor) {
   const double truth = std::abs(t - t_true) / t_true;
-  INFO(what << ": T " << t << " s, true " << t_true << " s, true error " << truth << ", estimate " << estimate);
+  INFO(what << ": T " << t << " s, true " << t_true << " s, true error " << truth << ", estimate "
+            << estimate);
   REQUIRE(std::isfinite(estimate));
   if (truth > floor) {
     CHECK(estimate > truth / 10);
@@ -47,8 +48,8 @@ void check_estimate(const std::string& what, double t, double estimate, double t
 void check_structural(const std::string& what, const EigenReport& r, const std::vector<double>& truth,
                       double floor) {
   for (std::size_t k = 0; k < truth.size(); ++k)
-    check_estimate(what + " T" + std::to_string(k + 1), r.structural[k].period, r.errors.structural[k], truth[k],
-                   floor);
+    check_estimate(what + " T" + std::to_string(k + 1), r.structural[k].period, r.errors.structural[k],
+                   truth[k], floor);
 }
 }  // namespace
 
@@ -56,10 +57,10 @@ TEST_CASE("error estimate: a stepped rod with the paper's sets and with the defa
   // Measured: the paper's sets converge like 1/n on the step, so one enrichment by 1.5 shows a third of the
   // error (estimates 0.31-0.35 of the true error); the elements are exact to 1e-12.
   const auto exact = beams::rod_exact(4);
-  check_structural("paper", estimate(load_model_text(beams::rod_toml("[discretisation]\nbasis = \"paper\"\n"),
-                                                     "rod.toml"),
-                                     4),
-                   exact, 1e-9);
+  check_structural(
+      "paper",
+      estimate(load_model_text(beams::rod_toml("[discretisation]\nbasis = \"paper\"\n"), "rod.toml"), 4),
+      exact, 1e-9);
   check_structural("elements", estimate(load_model_text(beams::rod_toml(""), "rod.toml"), 4), exact, 1e-9);
 }
 
@@ -67,8 +68,8 @@ TEST_CASE("error estimate: a cantilever with a tip mass on one element of degree
   // Modes 4 and 5 are 1.2 % and 3.2 % off on one element; p + 2 estimates them to 2 %.
   const std::string one = beams::cantilever_toml(
       "[discretisation]\nbasis = \"elements\"\nelement_max_length = 100.0\nelement_degree = 7\n");
-  check_structural("one element", estimate(load_model_text(one, "cantilever.toml"), 5), beams::cantilever_exact(5),
-                   1e-9);
+  check_structural("one element", estimate(load_model_text(one, "cantilever.toml"), 5),
+                   beams::cantilever_exact(5), 1e-9);
 }
 
 TEST_CASE("error estimate: the IEA-15 tower on cubic elements between its stations", "[error]") {

@@ -152,6 +152,6 @@ TEST_CASE("bad section files and option names are refused: exit 2, one line nami
   }
   SECTION("an unknown basis") {
     bad("basis", "basis = \"elements\"", "basis = \"spline\"", "", "",
-        {"discretisation.basis", "\"spline\"", "must be one of \"paper\", \"elements\""});
+        {"discretisation.basis", "\"spline\"", "must be one of \"auto\", \"paper\", \"elements\""});
   }
 }

@@ -94,8 +94,8 @@ TEST_CASE("two-segment stepped cantilever: the elements basis matches its freque
   CHECK(worst_relative(got, exact) < 1e-8);
   // The paper's global basis converges only algebraically across the step at z = 40 (issue 13, "Why"):
   // with as many functions (n1 = 40) it is still far from 1e-8 on T1..T4.
-  const auto paper =
-      periods(stepped_tube(kTwoSegments, "[discretisation]\nbeam_functions = [40, 4, 3]\n"), 4);
+  const auto paper = periods(
+      stepped_tube(kTwoSegments, "[discretisation]\nbasis = \"paper\"\nbeam_functions = [40, 4, 3]\n"), 4);
   CHECK(worst_relative(paper, exact) > 1e-7);
 }
 
