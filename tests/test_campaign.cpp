@@ -261,8 +261,15 @@ TEST_CASE("campaign CLI: -j, shards + merge, MPI ranks and resume give the seria
   SECTION("merge refuses a duplicate shard, a missing shard and another campaign's shard (exit 2)") {
     cli_run::check_bad_input("campaign merge", shards[0], {"shard", "given twice"},
                              {shards[0], shards[1], shards[2], "-o", (dir / "x.h5").string()});
-    cli_run::check_bad_input("campaign merge", shards[0], {"missing"},
-                             {shards[1], "-o", (dir / "x.h5").string()});
+    // A missing shard is named by its file (issue 24: the message named shard 0's file and "sample = 2").
+    const cli_run::Run missing =
+        cli_run::run("campaign merge", shards[0], {shards[1], "-o", (dir / "x.h5").string()});
+    INFO("stderr: " << missing.err);
+    CHECK(missing.code == 2);
+    CHECK(missing.err.find('\n') == missing.err.size() - 1);
+    CHECK(missing.err.find(shards[2]) != std::string::npos);
+    CHECK(missing.err.find("not given") != std::string::npos);
+    CHECK(!fs::exists(dir / "x.h5"));
     const fs::path other = write_file(dir / "other.toml", small_campaign(true));
     REQUIRE(
         cli_run::run("campaign", other, {"-q", "--shard", "1/3", "-o", (dir / "other.h5").string()}).code ==

@@ -103,6 +103,11 @@ TEST_CASE("rao --sea-state: the file's spectra and statistics, bad input",
   }
   CHECK(f.read("/sea_state/tip/std")[0] == Approx(std::sqrt(m0)).epsilon(1e-10));
   CHECK(f.read("/sea_state/tip/significant")[0] == Approx(4 * std::sqrt(m0)).epsilon(1e-10));
+  // Issue 24: 4 sqrt(m0) is a double amplitude (as Hs), labelled so; the amplitude 2 sqrt(m0) stands beside
+  // the most probable maximum, an amplitude too.
+  CHECK(f.read("/sea_state/tip/significant_amplitude")[0] == Approx(2 * std::sqrt(m0)).epsilon(1e-10));
+  CHECK(r.out.find("2-ampl. 4 sqrt(m0)") != std::string::npos);
+  CHECK(r.out.find("MPM amplitude") != std::string::npos);
   const double tz = 2 * kPiTest * std::sqrt(m0 / m2);
   CHECK(f.read("/sea_state/tip/zero_crossing_period")[0] == Approx(tz).epsilon(1e-10));
   CHECK(f.read("/sea_state/tip/most_probable_maximum")[0] ==

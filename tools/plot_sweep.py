@@ -23,7 +23,9 @@ def main():
     a = ap.parse_args()
     with open(a.csv) as f:
         rows = list(csv.reader(f))
-    head, data = rows[0], rows[1:]
+    # Headers are "NAME [unit]" (issue 24); the names below are matched without the unit.
+    units = [h.split(" [", 1)[1].rstrip("]") if " [" in h else "SI" for h in rows[0]]
+    head, data = [h.split(" [", 1)[0] for h in rows[0]], rows[1:]
     x = [float(r[0]) for r in data]
     fig, ax = plt.subplots(figsize=(7.0, 4.8), dpi=150)
     for j, name in enumerate(head):
@@ -40,7 +42,7 @@ def main():
         ax.axhspan(a.observed[0], a.observed[1], color="0.85", zorder=0, label="observed range")
     if a.log:
         ax.set_xscale("log")
-    ax.set_xlabel(head[0] + " (SI)")
+    ax.set_xlabel(f"{head[0]} ({units[0]})")
     ax.set_ylabel("period (s)")
     ax.set_ylim(bottom=0)
     ax.grid(True, which="both", lw=0.3)

@@ -14,6 +14,7 @@
 #include "campaign/Random.hpp"
 #include "core/Errors.hpp"
 #include "model/ModelFile.hpp"
+#include "model/ModelKeys.hpp"
 #include "model/TomlAccess.hpp"
 #include "scenario/Scenario.hpp"
 
@@ -65,29 +66,18 @@ std::string read_text(const std::string& path, const std::string& what) {
   return s.str();
 }
 
-// SI units of the common varied keys, by the last component of the key; "SI" otherwise.
+// The SI unit of a varied key: a model key's from the model's key table (ModelKeys.hpp; "model.KEY" in a
+// scenario campaign), the common scenario keys' here; "SI" otherwise.
 std::string default_units(const std::string& key) {
-  static const std::map<std::string, std::string> units = {{"shear_modulus", "N/m^2"},
-                                                           {"youngs_modulus", "N/m^2"},
-                                                           {"poisson_ratio", "1"},
-                                                           {"foundation_radius", "m"},
-                                                           {"mass", "kg"},
-                                                           {"centre_of_gravity", "m"},
-                                                           {"radius_of_gyration", "m"},
-                                                           {"inertia", "kg m^2"},
-                                                           {"density", "kg/m^3"},
-                                                           {"water_density", "kg/m^3"},
-                                                           {"liquid_density", "kg/m^3"},
-                                                           {"sea_depth", "m"},
-                                                           {"gravity", "m/s^2"},
-                                                           {"inner_liquid_level", "m"},
-                                                           {"length", "m"},
-                                                           {"duration", "s"},
-                                                           {"structural_ratio", "1"},
-                                                           {"sample_interval", "s"}};
-  const auto dot = key.find_last_of('.');
-  const auto it = units.find(dot == std::string::npos ? key : key.substr(dot + 1));
-  return it == units.end() ? "SI" : it->second;
+  const std::string model_key = key.rfind("model.", 0) == 0 ? key.substr(6) : key;
+  const std::string unit = model_key_unit(model_key);
+  if (!unit.empty()) return unit;
+  static const std::map<std::string, std::string> scenario = {{"simulation.duration", "s"},
+                                                              {"simulation.sample_interval", "s"},
+                                                              {"damping.structural_ratio", "1"},
+                                                              {"initial.value", "SI"}};
+  const auto it = scenario.find(key);
+  return it == scenario.end() ? "SI" : it->second;
 }
 
 double number_node(const toml::node& n, const std::string& label, const std::string& key) {

@@ -16,6 +16,7 @@
 #include "campaign/Statistics.hpp"
 #include "campaign/Transport.hpp"
 #include "core/Errors.hpp"
+#include "core/ProgressLine.hpp"
 #include "output/CampaignOutput.hpp"
 
 namespace monotower::campaign {
@@ -52,13 +53,11 @@ class Progress {
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = double(done_ - start_done_) / std::max(elapsed, 1e-9);
     const double eta = rate > 0 ? double(total_ - done_) / rate : 0;
-    std::cerr << fmt::format("\rcampaign {}: {}/{} samples, {} failed, {:.1f} s elapsed, ETA {:.0f} s   ",
-                             name_, done_, total_, failed_, elapsed, eta)
-              << std::flush;
+    line_.update(double(done_) / double(std::max<std::int64_t>(total_, 1)),
+                 fmt::format("campaign {}: {}/{} samples, {} failed, {:.1f} s elapsed, ETA {:.0f} s   ", name_,
+                             done_, total_, failed_, elapsed, eta));
   }
-  void finish() const {
-    if (on_) std::cerr << "\n";
-  }
+  void finish() { line_.finish(); }
   std::int64_t failed() const { return failed_; }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
@@ -67,12 +66,13 @@ class Progress {
   std::int64_t total_, done_, start_done_, failed_ = 0;
   bool on_;
   Clock::time_point start_, last_{};
+  ProgressLine line_;  // '\r' on a terminal only
 };
 
 // Reads every journal once per call of `each`; checks the headers against the campaign.
 void check_headers(const Campaign& c, const std::vector<std::string>& journals, bool shards_expected) {
   std::vector<int> shard_seen;
-  int shards = -1;
+  int shards = -1, first_shard = -1;
   for (const auto& j : journals) {
     const JournalHeader h = read_journal_header(j);
     if (h.key != c.key)
@@ -87,7 +87,21 @@ void check_headers(const Campaign& c, const std::vector<std::string>& journals, 
       if (std::find(shard_seen.begin(), shard_seen.end(), h.shard) != shard_seen.end())
         throw InputError(j, "shard", fmt::format("{}/{}", h.shard, h.shards), "this shard is given twice");
       shard_seen.push_back(h.shard);
+      if (first_shard < 0) first_shard = h.shard;
     }
+  }
+  // A missing shard is named by its file (the first one's name with its K), before any sample is read.
+  for (int k = 0; shards_expected && k < shards; ++k) {
+    if (std::find(shard_seen.begin(), shard_seen.end(), k) != shard_seen.end()) continue;
+    std::string name = journals.front();
+    const std::string mine = fmt::format(".shard-{}-of-{}.", first_shard, shards);
+    const auto at = name.rfind(mine);
+    name = at == std::string::npos ? fmt::format("shard {} of {}", k, shards)
+                                   : name.replace(at, mine.size(), fmt::format(".shard-{}-of-{}.", k, shards));
+    throw InputError(name, "(file)", fmt::format("shard {}/{}", k, shards),
+                     fmt::format("not given: merge needs every shard 0..{} of {} (this one holds samples {}, "
+                                 "{}, ...)",
+                                 shards - 1, c.source_file, k, k + shards));
   }
 }
 

@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "core/Errors.hpp"
+#include "model/ModelKeys.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
 #include "output/Hdf5File.hpp"
@@ -128,14 +129,17 @@ SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector
   };
   SampleResult r;
   r.outputs.assign(c.outputs.size(), kNaN);
+  std::string suspects;  // what a numerical failure of this sample names (ModelKeys.hpp)
   try {
     const auto overrides = sample_overrides(c, inputs);
     if (c.target == Target::Model) {
       const Model model = load_model_text(c.target_text, c.target_path, overrides);
+      suspects = suspect_inputs(model);
       const EigenAnalysis an(model, analysis_options(c), database(model));
       eigen_outputs(c, an, r.outputs);
     } else {
       Scenario sc = load_scenario(c.target_path, overrides);
+      suspects = suspect_inputs(sc.model);
       sc.output_file = fmt::format("{}/sample-{}.h5", work_dir, index);
       if (!simulate) throw InputError("scenario campaigns need the simulate pipeline (none handed in)");
       simulate(sc, c.external, c.internal, database(sc.model));
@@ -152,7 +156,7 @@ SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector
   } catch (const std::exception& e) {
     r.ok = false;
     r.outputs.assign(c.outputs.size(), kNaN);
-    r.reason = one_line(e.what());
+    r.reason = one_line(e.what()) + (dynamic_cast<const NumericalError*>(&e) ? suspects : "");
   }
   return r;
 }

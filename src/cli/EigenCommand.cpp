@@ -48,7 +48,7 @@ struct EigenArgs {
 
 int run_eigen(const EigenArgs& a) {
   std::vector<std::string> warnings;
-  Model model = load_model(a.model.path, a.model.overrides(), &warnings);
+  Model model = a.model.load(&warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   for (double z : a.heights)  // before any heavy work
     if (!(z >= 0.0 && z <= model.tower.length))
@@ -91,7 +91,9 @@ void register_eigen(CLI::App& app, std::vector<CommandRunner>& runners) {
                   "section height z (m) for the per-mode shear and bending moment in -o (repeatable)");
   cmd->add_option("--modes", args->modes, "number of structural modes reported (default 8)")
       ->check(CLI::Range(1, 100));
-  runners.push_back({cmd, [args] { return run_eigen(*args); }});
+  runners.push_back({cmd, [args] {
+                       return naming_suspects([&] { return run_eigen(*args); }, [&] { return args->model.suspects; });
+                     }});
 }
 
 }  // namespace monotower

@@ -1,4 +1,4 @@
-// `monotower hydro MODEL --omega-from A --omega-to B --count N -o FILE.h5`: the frequency-domain added mass
+// `monotower hydro MODEL [--omega-from A] [--omega-to B] [--count N] [-o FILE.h5]`: the frequency-domain added mass
 // A(omega) and radiation damping B(omega) over the basis (the input of the time-domain stage), with the
 // limits A(0), A(infinity), the heave coefficients and (sea water, Trefftz level) the Haskind excitation X.
 #include <fmt/core.h>
@@ -20,11 +20,12 @@ struct HydroArgs {
   ModelOptions model;
   OmegaGrid grid;  // 0.1 .. 6 rad/s, 60 frequencies
   std::string output = "output/hydro.h5";
+  bool output_given = false;  // else the output line names the default
 };
 
 int run_hydro(const HydroArgs& a) {
   const std::vector<double> grid = a.grid.values(a.model.path);
-  Model model = load_model(a.model.path, a.model.overrides());
+  Model model = a.model.load();
   // The file is the database format (issue 10): the panels over [from, to] plus the samples on the
   // requested grid, both from the model's database (--hydro, the cache or computed).
   const OpenedHydro hydro = a.model.open_hydro_for(model);
@@ -73,9 +74,10 @@ int run_hydro(const HydroArgs& a) {
   f.commit();
   store_hydro(hydro);
   std::cout << fmt::format(
-      "wrote {} ({} frequencies, Q = {}, external level {}; database key {} from {}, {} panels, {} fresh "
-      "solves)\n",
-      a.output, grid.size(), db.added_mass_infinity().rows(), name_of(db.level(), kHydroLevelNames), db.key(),
+      "wrote {} ({} frequencies {:.4g}..{:.4g} rad/s{}{}, Q = {}, external level {}; database key {} from {}, "
+      "{} panels, {} fresh solves)\n",
+      a.output, grid.size(), grid.front(), grid.back(), a.grid.defaults_note(),
+      a.output_given ? "" : ", default -o " + a.output, db.added_mass_infinity().rows(), name_of(db.level(), kHydroLevelNames), db.key(),
       hydro.origin, db.panels().size(), db.fresh_solves());
   return 0;
 }
@@ -88,8 +90,12 @@ void register_hydro(CLI::App& app, std::vector<CommandRunner>& runners) {
       app.add_subcommand("hydro", "added mass A(omega) and damping B(omega) over the basis (HDF5)");
   args->model.add_to(cmd);
   args->grid.add_to(cmd, 10000, "number of frequencies (at most 10000: ~25 ms of Trefftz solves each)");
-  cmd->add_option("-o,--output", args->output, "HDF5 file");
-  runners.push_back({cmd, [args] { return run_hydro(*args); }});
+  cmd->add_option("-o,--output", args->output, "HDF5 file, relative to the working directory")
+      ->capture_default_str()
+      ->each([args](const std::string&) { args->output_given = true; });
+  runners.push_back({cmd, [args] {
+                       return naming_suspects([&] { return run_hydro(*args); }, [&] { return args->model.suspects; });
+                     }});
 }
 
 }  // namespace monotower

@@ -22,6 +22,7 @@
 #include "core/Errors.hpp"
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/ExternalTrefftz.hpp"
+#include "cli/ModelOptions.hpp"
 #include "model/ModelFile.hpp"
 #include "output/TextFile.hpp"
 
@@ -55,12 +56,19 @@ std::vector<int> default_functions(const BeamBasis& basis) {
   return f;
 }
 
+int hydro_profile(const ProfileArgs& a, const Model& model);
+
 int run_hydro_profile(const ProfileArgs& a) {
   if (!(a.period > 0))
     throw InputError("--period", "period", fmt::format("{}", a.period), "must be > 0 s (inf: rigid lid)");
   std::vector<Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   Model model = load_model(a.path, overrides);
+  print_warnings(model);
+  return naming_suspects([&] { return hydro_profile(a, model); }, [&] { return suspect_inputs(model); });
+}
+
+int hydro_profile(const ProfileArgs& a, const Model& model) {
   if (!model.has_sea())
     throw InputError(a.path, "environment.sea_depth", "0", "hydro-profile needs sea water (d > 0)");
   const TowerGeometry geometry(model);

@@ -1,4 +1,4 @@
-// `monotower rao MODEL --omega-from A --omega-to B --count N [-o FILE.h5|.csv] [--soil-dashpots]
+// `monotower rao MODEL [--omega-from A] [--omega-to B] [--count N] [-o FILE.h5|.csv] [--soil-dashpots]
 // [--sea-state SPEC [--duration D]] [--hydro FILE.h5] [--no-cache]`: transfer functions per metre of wave
 // amplitude (response/FrequencyResponse.hpp): tip displacement and acceleration, base shear and
 // overturning moment (soil reactions, with their global-equilibrium check), inner free-surface elevation at
@@ -29,6 +29,7 @@ struct RaoArgs {
   ModelOptions model;
   OmegaGrid grid{0.2, 3.0, 200};
   std::string output = "output/rao.h5";
+  bool output_given = false;  // else the output line names the default
   bool dashpots = false;
   std::vector<double> heights;
   std::string sea_state;    // --sea-state SPEC (scenario/SeaStateSpec.hpp)
@@ -36,20 +37,23 @@ struct RaoArgs {
   bool duration_set = false;
 };
 
-/// One response channel of the sea-state statistics.
+/// One response channel: its transfer function and, in a sea state, its statistics. The name is the channel's
+/// one name in the CSV columns, the sea-state table and HDF5 (/rao/<name>, /loads/<name>, /sea_state/<name>).
 struct SeaStateChannel {
   std::string name, units;  // units of the response (its spectrum: units^2 s/rad)
   Eigen::VectorXcd H;
   ResponseStatistics stats;
 };
 
-std::vector<SeaStateChannel> sea_state_channels(const FrequencyResponse& r,
-                                                const std::vector<double>& heights) {
+/// The channels of the CSV table (base loads always, NaN-free zeros on rigid soil, as the columns were) or,
+/// `with_base = r.base_loads`, of the sea-state statistics.
+std::vector<SeaStateChannel> response_channels(const FrequencyResponse& r, const std::vector<double>& heights,
+                                               bool with_base) {
   std::vector<SeaStateChannel> c = {{"tip", "m", r.tip, {}},
                                     {"tip_acceleration", "m/s^2", r.tip_acceleration, {}},
                                     {"wall_elevation", "m", r.wall_elevation, {}},
                                     {"heave", "m", r.heave, {}}};
-  if (r.base_loads) {
+  if (with_base) {
     c.push_back({"base_shear", "N", r.base_shear, {}});
     c.push_back({"overturning_moment", "N m", r.overturning_moment, {}});
   }
@@ -68,6 +72,19 @@ std::vector<SeaStateChannel> sea_state_channels(const FrequencyResponse& r,
   }
   return c;
 }
+
+// A unit as a CSV-name suffix: "m/s^2" -> "m_s2", "N m" -> "Nm".
+std::string csv_unit(const std::string& units) {
+  std::string s;
+  for (char ch : units) {
+    if (ch == '/') s += '_';
+    else if (ch != ' ' && ch != '^') s += ch;
+  }
+  return s;
+}
+
+// 2 sqrt(m0): the significant amplitude, half the significant double amplitude 4 sqrt(m0).
+double significant_amplitude(const ResponseStatistics& s) { return 2 * s.sigma; }
 
 bool ends_with(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
@@ -93,7 +110,7 @@ int run_rao(const RaoArgs& a) {
     throw InputError(a.model.path, "--duration", fmt::format("{}", a.duration), "needs --sea-state");
   if (!(a.duration > 0) || !std::isfinite(a.duration))
     throw InputError(a.model.path, "--duration", fmt::format("{}", a.duration), "must be > 0 (s)");
-  Model model = load_model(a.model.path, a.model.overrides());
+  Model model = a.model.load();
   if (a.model.external != "trefftz")
     throw InputError(a.model.path, "--external", a.model.external,
                      "rao needs \"trefftz\" (radiation damping and wave excitation)");
@@ -128,7 +145,7 @@ int run_rao(const RaoArgs& a) {
     for (int k = 0; k < a.grid.count; ++k) S(k) = spectrum.density(omega(k));
     wave_m0 = spectrum.moment(0);
     captured = spectral_moment(omega, S, 0) / wave_m0;
-    channels = sea_state_channels(r, a.heights);
+    channels = response_channels(r, a.heights, r.base_loads);
     for (auto& c : channels) c.stats = response_statistics(omega, c.H, S, a.duration);
     sea_text = sea.spectrum == WaveSpectrumKind::Jonswap
                    ? fmt::format("JONSWAP Hs = {:g} m, Tp = {:g} s, gamma = {:.4g}", sea.hs, sea.tp,
@@ -136,33 +153,17 @@ int run_rao(const RaoArgs& a) {
                    : fmt::format("Pierson-Moskowitz Hs = {:g} m, Tp = {:g} s", sea.hs, sea.tp);
   }
   if (ends_with(a.output, ".csv")) {
-    std::string s =
-        "omega_rad_s,period_s,tip_re_m,tip_im_m,tip_acc_re_m_s2,tip_acc_im_m_s2,base_shear_re_N,"
-        "base_shear_im_N,moment_re_Nm,moment_im_Nm,wall_elevation_re_m,wall_elevation_im_m,heave_re_m,"
-        "heave_im_m";
-    for (double z : a.heights) s += fmt::format(",moment_z{0:g}_re_Nm,moment_z{0:g}_im_Nm", z);
-    for (double z : a.heights)
-      s += fmt::format(
-          ",section_shear_z{0:g}_re_N,section_shear_z{0:g}_im_N,section_moment_z{0:g}_re_Nm,"
-          "section_moment_z{0:g}_im_Nm",
-          z);
+    // One column pair per channel, "<name>_re_<unit>", "<name>_im_<unit>": the names of the sea-state table
+    // and of HDF5; the spectra "S_<name>" of a sea state after them.
+    const std::vector<SeaStateChannel> table = response_channels(r, a.heights, true);
+    std::string s = "omega_rad_s,period_s";
+    for (const auto& c : table) s += fmt::format(",{0}_re_{1},{0}_im_{1}", c.name, csv_unit(c.units));
     if (!channels.empty()) s += ",wave_spectrum_m2s";
     for (const auto& c : channels) s += ",S_" + c.name;
     s += "\n";
     for (int k = 0; k < a.grid.count; ++k) {
-      s += fmt::format(
-          "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-          "{:.10g},{:.10g},{:.10g},{:.10g}",
-          omega(k), 2 * kPi / omega(k), r.tip(k).real(), r.tip(k).imag(), r.tip_acceleration(k).real(),
-          r.tip_acceleration(k).imag(), r.base_shear(k).real(), r.base_shear(k).imag(),
-          r.overturning_moment(k).real(), r.overturning_moment(k).imag(), r.wall_elevation(k).real(),
-          r.wall_elevation(k).imag(), r.heave(k).real(), r.heave(k).imag());
-      for (int h = 0; h < r.bending_moment.cols(); ++h)
-        s += fmt::format(",{:.10g},{:.10g}", r.bending_moment(k, h).real(), r.bending_moment(k, h).imag());
-      for (int h = 0; h < r.section_shear.cols(); ++h)
-        s += fmt::format(",{:.10g},{:.10g},{:.10g},{:.10g}", r.section_shear(k, h).real(),
-                         r.section_shear(k, h).imag(), r.section_moment(k, h).real(),
-                         r.section_moment(k, h).imag());
+      s += fmt::format("{:.10g},{:.10g}", omega(k), 2 * kPi / omega(k));
+      for (const auto& c : table) s += fmt::format(",{:.10g},{:.10g}", c.H(k).real(), c.H(k).imag());
       if (!channels.empty()) s += fmt::format(",{:.10g}", S(k));
       for (const auto& c : channels) s += fmt::format(",{:.10g}", c.stats.spectrum(k));
       s += "\n";
@@ -170,13 +171,15 @@ int run_rao(const RaoArgs& a) {
     write_text_atomically(a.output, s, "-o");
     if (!channels.empty()) {
       // The statistics beside the table: FILE.csv -> FILE.sea-state.csv.
-      std::string t = "# " + sea_text + fmt::format(", duration {:g} s\n", a.duration) +
-                      "channel,units,std,significant_4sqrt_m0,zero_crossing_period_s,cycles,"
+      std::string t = "# " + sea_text + fmt::format(", duration {:g} s", a.duration) +
+                      "; significant = 4 sqrt(m0), a double amplitude (crest to trough, as Hs); "
+                      "significant_amplitude = 2 sqrt(m0) and most_probable_maximum are amplitudes\n"
+                      "channel,units,std,significant,significant_amplitude,zero_crossing_period_s,cycles,"
                       "most_probable_maximum\n";
       for (const auto& c : channels)
-        t += fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", c.name, c.units, c.stats.sigma,
-                         c.stats.significant, c.stats.zero_crossing, c.stats.cycles,
-                         c.stats.most_probable_max);
+        t += fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", c.name, c.units,
+                         c.stats.sigma, c.stats.significant, significant_amplitude(c.stats),
+                         c.stats.zero_crossing, c.stats.cycles, c.stats.most_probable_max);
       write_text_atomically(a.output.substr(0, a.output.size() - 4) + ".sea-state.csv", t, "-o");
     }
   } else {
@@ -234,7 +237,10 @@ int run_rao(const RaoArgs& a) {
                 std::vector<double>(st.spectrum.data(), st.spectrum.data() + st.spectrum.size()),
                 "(" + c.units + ")^2 s/rad", "response spectrum |H|^2 S(omega) on /rao/omega");
         f.write(g + "/std", std::vector<double>{st.sigma}, c.units, "sqrt(m0)");
-        f.write(g + "/significant", std::vector<double>{st.significant}, c.units, "4 sqrt(m0)");
+        f.write(g + "/significant", std::vector<double>{st.significant}, c.units,
+                "4 sqrt(m0): significant double amplitude (crest to trough, as Hs)");
+        f.write(g + "/significant_amplitude", std::vector<double>{significant_amplitude(st)}, c.units,
+                "2 sqrt(m0): significant amplitude (compare with most_probable_maximum, an amplitude)");
         f.write(g + "/zero_crossing_period", std::vector<double>{st.zero_crossing}, "s", "2 pi sqrt(m0/m2)");
         f.write(g + "/most_probable_maximum", std::vector<double>{st.most_probable_max}, c.units,
                 "sigma sqrt(2 ln N), N = duration / T_z (Rayleigh peaks)");
@@ -242,8 +248,10 @@ int run_rao(const RaoArgs& a) {
     }
     f.commit();
   }
-  std::cout << fmt::format("wrote {} ({} frequencies {:.4g}..{:.4g} rad/s, Q = {}, Q_s = {}); ", a.output,
-                           a.grid.count, a.grid.from, a.grid.to, an.basis().size(), an.sloshing().count());
+  std::cout << fmt::format("wrote {} ({} frequencies {:.4g}..{:.4g} rad/s{}{}, Q = {}, Q_s = {}); ", a.output,
+                           grid.size(), grid.front(), grid.back(), a.grid.defaults_note(),
+                           a.output_given ? "" : ", default -o " + a.output, an.basis().size(),
+                           an.sloshing().count());
   if (r.base_loads)
     std::cout << fmt::format("base loads: soil reactions = global equilibrium to {:.2e}\n", eq);
   else
@@ -253,12 +261,14 @@ int run_rao(const RaoArgs& a) {
         "sea state {}, duration {:g} s: {:.4f} % of the wave variance m0 = {:.6g} m^2 lies on "
         "the grid\n",
         sea_text, a.duration, 100 * captured, wave_m0);
-    std::cout << fmt::format("  {:<24} {:>14} {:>14} {:>10} {:>14}  {}\n", "channel", "std", "4 sqrt(m0)",
-                             "Tz (s)", "MPM", "units");
+    // Amplitudes beside amplitudes: 2 sqrt(m0) and the most probable maximum; 4 sqrt(m0) (as Hs) is a double
+    // amplitude, labelled so (issue 24: 0.348 m beside an MPM of 0.334 m read as a contradiction).
+    std::cout << fmt::format("  {:<24} {:>14} {:>18} {:>14} {:>10} {:>20}  {}\n", "channel", "std",
+                             "ampl. 2 sqrt(m0)", "MPM amplitude", "Tz (s)", "2-ampl. 4 sqrt(m0)", "units");
     for (const auto& c : channels)
-      std::cout << fmt::format("  {:<24} {:>14.6g} {:>14.6g} {:>10.4f} {:>14.6g}  {}\n", c.name,
-                               c.stats.sigma, c.stats.significant, c.stats.zero_crossing,
-                               c.stats.most_probable_max, c.units);
+      std::cout << fmt::format("  {:<24} {:>14.6g} {:>18.6g} {:>14.6g} {:>10.4f} {:>20.6g}  {}\n", c.name,
+                               c.stats.sigma, significant_amplitude(c.stats), c.stats.most_probable_max,
+                               c.stats.zero_crossing, c.stats.significant, c.units);
     if (captured < 0.99)
       std::cerr << fmt::format(
           "warning: only {:.2f} % of the wave variance lies on the rao grid {:g}..{:g} "
@@ -275,19 +285,26 @@ void register_rao(CLI::App& app, std::vector<CommandRunner>& runners) {
   CLI::App* cmd = app.add_subcommand("rao", "transfer functions per unit wave amplitude (HDF5 or CSV)");
   args->model.add_to(cmd);
   args->grid.add_to(cmd, 100000, "number of frequencies");
-  cmd->add_option("-o,--output", args->output, "output file, .h5 or .csv");
+  cmd->add_option("-o,--output", args->output, "output file, .h5 or .csv, relative to the working directory")
+      ->capture_default_str()
+      ->each([args](const std::string&) { args->output_given = true; });
   cmd->add_option(
       "--height", args->heights,
       "section loads at this height, m (repeatable): E I W''(z), and shear and moment by equilibrium "
-      "of the part above at dry heights");
-  cmd->add_flag("--soil-dashpots", args->dashpots, "include the foundation dashpots (SoilSprings.hpp)");
+      "of the part above (dry or wet heights; a wet one adds one radiation solve per frequency)");
+  cmd->add_flag("--soil-dashpots", args->dashpots,
+                "add the soil's radiation damping: the foundation dashpots Im S(omega) / omega of the "
+                "Veletsos-Verbic impedance at each frequency (README \"Soil dashpots and foundation "
+                "impedances\"); elastic soil only");
   cmd->add_option("--sea-state", args->sea_state,
                   "response spectra and statistics in a sea: jonswap:hs=H,tp=T[,gamma=G] | "
                   "pierson-moskowitz:hs=H,tp=T");
   cmd->add_option("--duration", args->duration,
                   "s, duration for the most probable maximum with --sea-state (default 10800)")
       ->each([args](const std::string&) { args->duration_set = true; });
-  runners.push_back({cmd, [args] { return run_rao(*args); }});
+  runners.push_back({cmd, [args] {
+                       return naming_suspects([&] { return run_rao(*args); }, [&] { return args->model.suspects; });
+                     }});
 }
 
 }  // namespace monotower

@@ -8,6 +8,7 @@
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
+#include "core/ProgressLine.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
 #include "output/Hdf5File.hpp"
@@ -45,12 +46,14 @@ int run_simulate(const SimulateArgs& a) {
   std::vector<Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   Scenario sc = load_scenario(a.scenario, overrides);
+  print_warnings(sc.model);
   if (!a.output.empty()) sc.output_file = a.output;
   AnalysisOptions opt;
   opt.external = hydro_level("--external", a.external);
   opt.internal = hydro_level("--internal", a.internal);
   const OpenedHydro hydro = open_hydro(sc.model, opt.external, opt.internal, a.hydro);
-  simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true);
+  naming_suspects([&] { return simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true), 0; },
+                  [&] { return suspect_inputs(sc.model); });
   store_hydro(hydro);  // the kernel's B(omega) included
   if (a.verify) return run_verify(sc.output_file, spectral::VerifyRequest{}, false);
   return 0;
@@ -91,15 +94,16 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   const IntegratorSettings set = integrator_settings(sim, td);
   double last_print = -1;
   const bool progress = report && sim.duration > 0;
+  ProgressLine line;
   auto on_sample = [&](const Sample& s) {
     if (progress && s.t - last_print >= sim.duration / 50) {
-      std::cerr << fmt::format("\rsimulate {}: t = {:.1f} / {:.1f} s", sc.name, s.t, sim.duration)
-                << std::flush;
+      line.update(s.t / sim.duration,
+                  fmt::format("simulate {}: t = {:.1f} / {:.1f} s", sc.name, s.t, sim.duration));
       last_print = s.t;
     }
   };
   IntegrationResult res = integrate(td.system, td.q0, td.v0, set, on_sample);
-  if (progress) std::cerr << "\n";
+  line.finish();
   SimulationRecord rec = record_samples(td, res);
   const GlobalError ge = measure_global_error(td.system, td.q0, td.v0, set, res, td.tip_displacement);
   // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
@@ -154,13 +158,15 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
 void register_simulate(CLI::App& app, std::vector<CommandRunner>& runners) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd =
-      app.add_subcommand("simulate", "a time-domain run: free decay or impulse test (HDF5 output)");
+      app.add_subcommand("simulate", "a time-domain run: free decay, impulse test or wave run (HDF5 output)");
   cmd->add_option("scenario", args->scenario, "scenario file (TOML), e.g. scenarios/draugen-free-decay.toml")
       ->required();
   cmd->add_option(
       "--set", args->sets,
       "override a scenario key (simulation.duration=600) or a model key (model.soil.shear_modulus=...)");
-  cmd->add_option("-o,--output", args->output, "HDF5 output file (default output/<name>.h5)");
+  cmd->add_option("-o,--output", args->output,
+                  "HDF5 output file (default: the scenario's [output] file, else output/<name>.h5; a relative "
+                  "path is relative to the working directory)");
   cmd->add_flag("--csv", args->csv, "also write the time histories as CSV");
   cmd->add_flag("--verify", args->verify, "run the spectral check (verify) on the output file at the end");
   cmd->add_option("--external", args->external, "external sea-water level: strip | trefftz");

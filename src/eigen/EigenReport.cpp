@@ -12,6 +12,12 @@ EigenReport make_eigen_report(const EigenAnalysis& an, int modes) {
   r.hydro_internal = name_of(an.internal().level, kHydroLevelNames);
   r.structural = an.structural_modes(modes);
   if (an.sloshing().count() > 0) r.coupled = an.coupled_modes(modes);
+  for (const Mode& c : r.coupled) {  // the kinematic condition on the mean free surface, f_n(r0) = 1
+    double wall = 0;
+    for (int n = 0; n < an.sloshing().count() && n < c.sloshing.size(); ++n)
+      wall += an.sloshing().kappa(n) * c.sloshing(n);
+    r.coupled_wall_elevation.push_back(wall);
+  }
   for (int k = 0; k < an.sloshing().count(); ++k) r.sloshing_periods.push_back(an.sloshing().period(k));
   r.heave_dry_period = an.heave_dry_period();
   const HeavePeriod hp = heave_eigen(an);

@@ -13,6 +13,9 @@ struct EigenReport {
   std::string name, hydro_external, hydro_internal;
   std::vector<Mode> structural, coupled;
   std::vector<double> sloshing_periods;
+  /// Wall elevation zeta(r0) = sum_n kappa_n beta_n of each coupled mode as scaled (max |W| = 1 m), m: how a
+  /// sloshing mode is described (by its free surface, not by a structure scaled to 1 m).
+  std::vector<double> coupled_wall_elevation;
   double heave_dry_period = 0, heave_period = 0, heave_added_mass_ratio = 0;
   double beam_mass = 0, liquid_mass = 0, top_mass = 0, top_inertia = 0;
   SoilSprings soil;

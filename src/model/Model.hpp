@@ -136,6 +136,14 @@ struct Model {
   TopBody top_body;
   Discretisation discretisation;
   Physics physics;
+  /// What the loader noticed and the commands print before the run ("warning: ..."): an inner free surface
+  /// where R_i varies, each input outside its usual range (ModelKeys.hpp).
+  std::vector<std::string> warnings;
+  /// The inputs outside their usual range, farthest first, as "key = value unit (usual lo..hi unit: what)";
+  /// a numerical failure names them (suspect_inputs in ModelKeys.hpp).
+  std::vector<std::string> implausible;
+  /// The keys set over the file's values (--set, a sweep value, a campaign sample), in order.
+  std::vector<std::string> overridden;
 
   bool has_sea() const { return environment.sea_depth > 0.0; }
   bool has_liquid() const { return tower.inner_liquid_level > tower.shaft_bottom; }

@@ -6,81 +6,84 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "core/Errors.hpp"
 #include "core/ValueText.hpp"
+#include "model/ModelKeys.hpp"
 #include "model/TomlAccess.hpp"
 #include "model/TowerSections.hpp"
 
 namespace monotower {
 namespace {
 
-// Every key a model file may hold; "[]" stands for an index into an array of tables.
-const std::set<std::string>& model_schema() {
-  static const std::set<std::string> keys = {
-      "name",
-      "environment",
-      "environment.gravity",
-      "environment.sea_depth",
-      "environment.water_density",
-      "tower",
-      "tower.length",
-      "tower.caisson_height",
-      "tower.shaft_bottom",
-      "tower.inner_liquid_level",
-      "tower.liquid_density",
-      "tower.smoothing",
-      "tower.profile",
-      "tower.segment",
-      "tower.segment[]",
-      "tower.segment[].z_from",
-      "tower.segment[].z_to",
-      "tower.segment[].density",
-      "tower.segment[].youngs_modulus",
-      "tower.point_mass",
-      "tower.point_mass[]",
-      "tower.point_mass[].z",
-      "tower.point_mass[].mass",
-      "tower.point_mass[].inertia",
-      "tower.sections",
-      "tower.sections.interpolation",
-      "tower.sections.file",
-      "tower.sections.z",
-      "tower.sections.mass_per_length",
-      "tower.sections.bending_stiffness",
-      "tower.sections.rotary_inertia",
-      "tower.sections.outer_diameter",
-      "soil",
-      "soil.rigid",
-      "soil.shear_modulus",
-      "soil.poisson_ratio",
-      "soil.foundation_radius",
-      "soil.density",
-      "top_body",
-      "top_body.mass",
-      "top_body.centre_of_gravity",
-      "top_body.inertia",
-      "top_body.radius_of_gyration",
-      "discretisation",
-      "discretisation.beam_functions",
-      "discretisation.internal_trefftz",
-      "discretisation.external_trefftz",
-      "discretisation.heave_trefftz",
-      "discretisation.sloshing_modes",
-      "discretisation.quadrature_points",
-      "discretisation.quadrature_max_piece",
-      "discretisation.basis",
-      "discretisation.element_degree",
-      "discretisation.element_max_length",
-      "physics",
-      "physics.axial_force",
-      "physics.axial_sign",
-      "physics.heave_hydrostatic",
-      "physics.rotary_inertia",
-  };
-  return keys;
+// Every number of the file (after overrides) against its usual range (ModelKeys.hpp): the keys of tables,
+// the entries of arrays of tables ([[tower.segment]]), of numbers (tower.sections.z: the first entry outside
+// its range, with a count of the others) and of rows (tower.profile's [z, R_e, R_i], by column).
+void collect_implausible(const toml::node& n, const std::string& path, std::vector<ImplausibleInput>& out) {
+  if (auto t = n.as_table()) {
+    for (const auto& [k, v] : *t)
+      collect_implausible(v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), out);
+    return;
+  }
+  if (auto v = n.value<double>(); v && (n.is_floating_point() || n.is_integer())) {
+    check_plausible(path, *v, out);
+    return;
+  }
+  const toml::array* a = n.as_array();
+  if (!a) return;
+  std::vector<ImplausibleInput> entries;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const std::string at = path + "[" + std::to_string(i) + "]";
+    if (e.is_table()) {
+      collect_implausible(e, at, out);
+    } else if (auto row = e.as_array()) {
+      for (const auto& k : model_keys()) {
+        const std::string prefix = normalised_key(path) + "[].";
+        if (k.kind != ModelKey::Kind::Column || std::string(k.key).rfind(prefix, 0) != 0) continue;
+        auto x = k.column < int(row->size()) ? (*row)[std::size_t(k.column)].value<double>() : std::nullopt;
+        if (x) check_plausible(at + "." + std::string(k.key).substr(prefix.size()), *x, out);
+      }
+    } else if (auto x = e.value<double>()) {
+      check_plausible(at, *x, entries);
+    }
+  }
+  if (!entries.empty()) {
+    entries.front().more = int(entries.size()) - 1;
+    out.push_back(entries.front());
+  }
+}
+
+// The inputs outside their usual range, as warnings (naming --set for an overridden key) and, farthest
+// first, as the suspects of a numerical failure.
+void note_implausible(const toml::table& root, const std::vector<Override>& overrides, const std::string& label,
+                      Model& m) {
+  std::vector<ImplausibleInput> odd;
+  collect_implausible(root, "", odd);
+  const SectionTable& st = m.tower.sections;
+  if (!st.file.empty()) {  // a table read from a CSV file: its columns, under their model-file names
+    const auto column = [&](const char* key, const std::vector<double>& v) {
+      std::vector<ImplausibleInput> entries;
+      for (std::size_t i = 0; i < v.size(); ++i)
+        check_plausible(std::string(key) + "[" + std::to_string(i) + "]", v[i], entries);
+      if (!entries.empty()) entries.front().more = int(entries.size()) - 1, odd.push_back(entries.front());
+    };
+    column("tower.sections.z", st.z);
+    column("tower.sections.mass_per_length", st.mass_per_length);
+    column("tower.sections.bending_stiffness", st.bending_stiffness);
+    column("tower.sections.rotary_inertia", st.rotary_inertia);
+  }
+  for (const auto& in : odd) {
+    bool set = false;
+    for (const auto& o : overrides) set = set || o.key == in.key;
+    m.warnings.push_back(plausibility_warning(set ? label + " (--set)" : label, in));
+  }
+  std::stable_sort(odd.begin(), odd.end(),
+                   [](const ImplausibleInput& a, const ImplausibleInput& b) { return a.factor > b.factor; });
+  for (const auto& in : odd) m.implausible.push_back(in.text());
 }
 
 // The model's TOML after overrides, as echoed into outputs: self-contained, so a section table read from a
@@ -128,12 +131,14 @@ Model load_model(const std::string& path, const std::vector<Override>& overrides
 Model load_model_text(const std::string& text, const std::string& label,
                       const std::vector<Override>& overrides, std::vector<std::string>* warnings) {
   toml::table root = parse_toml_text(text, label);
-  for (const auto& o : overrides) apply_override(root, o.key, o.value, model_schema(), label);
-  check_known_keys(root, model_schema(), label);
+  static const std::set<std::string> schema = model_schema();
+  for (const auto& o : overrides) apply_override(root, o.key, o.value, schema, label);
+  check_known_keys(root, schema, label);
 
   TomlReader r(root, label);
   Model m;
   m.source_file = label;
+  for (const auto& o : overrides) m.overridden.push_back(o.key + " = " + o.value);
   m.name = r.string("name");
 
   // [environment]
@@ -334,18 +339,20 @@ Model load_model_text(const std::string& text, const std::string& label,
   ph.rotary_inertia = r.boolean_or("physics.rotary_inertia", ph.rotary_inertia);
 
   // Warning: eq. (63) assumes an upright cylinder at the inner free surface.
-  if (!empty_shaft && warnings) {
+  if (!empty_shaft) {
     const double zf = t.inner_liquid_level;
     for (std::size_t i = 1; i < t.profile.size(); ++i) {
       const auto &a = t.profile[i - 1], &b = t.profile[i];
       if (a.z < zf + t.smoothing && b.z > zf - t.smoothing && b.z > a.z && a.inner_radius != b.inner_radius) {
-        warnings->push_back(label + ": tower.inner_liquid_level = " + number_text(zf) +
+        m.warnings.push_back(label + ": tower.inner_liquid_level = " + number_text(zf) +
                             ": R_i is not constant at the inner free surface; eq. (63) assumes an upright "
                             "cylinder there");
         break;
       }
     }
   }
+  note_implausible(root, overrides, label, m);
+  if (warnings) warnings->insert(warnings->end(), m.warnings.begin(), m.warnings.end());
   m.source_text = echoed_text(root, t.sections);
   return m;
 }

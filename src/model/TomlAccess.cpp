@@ -1,5 +1,6 @@
 #include "model/TomlAccess.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -73,12 +74,35 @@ std::string node_text(const toml::node& n) {
   return out;
 }
 
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The rule of an unknown-key message, with the nearest known key when there is one.
+std::string unknown_key_rule(const std::string& key, const std::set<std::string>& schema,
+                             const std::string& what) {
+  const std::string near = nearest_key(key, schema);
+  return "unknown key" + (near.empty() ? std::string() : ": did you mean " + near + "?") + " (see README for " +
+         what + ")";
+}
+
 void walk(const toml::table& t, const std::string& prefix, const std::set<std::string>& schema,
           const std::string& label) {
   for (const auto& [k, v] : t) {
     const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (!schema.count(path))
-      throw InputError(label, path, node_text(v), "unknown key (see README for the keys of this file)");
+      throw InputError(label, path, node_text(v), unknown_key_rule(path, schema, "the keys of this file"));
     if (auto sub = v.as_table()) walk(*sub, path, schema, label);
     if (auto arr = v.as_array()) {
       if (schema.count(path + "[]")) {
@@ -113,7 +137,7 @@ void apply_override(toml::table& root, const std::string& key, const std::string
   auto parts = split_path(key, where);
   const std::string norm = normalised(parts);
   if (!schema.count(norm) || norm.back() == ']')
-    throw InputError(where, key, value, "unknown key (see README for the keys of " + label + ")");
+    throw InputError(where, key, value, unknown_key_rule(norm, schema, "the keys of " + label));
   // Parse the value as a TOML value; a bare word is a string.
   toml::table holder;
   try {
@@ -140,6 +164,17 @@ void apply_override(toml::table& root, const std::string& key, const std::string
     }
   }
   cur->insert_or_assign(parts.back().name, *holder.get("v"));
+}
+
+std::string nearest_key(const std::string& key, const std::set<std::string>& schema) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, key.size() / 6) + 1;
+  for (const auto& k : schema) {
+    if (k.size() >= 2 && k.compare(k.size() - 2, 2, "[]") == 0) continue;
+    const std::size_t d = edit_distance(key, k);
+    if (d < best_distance) best_distance = d, best = k;
+  }
+  return best;
 }
 
 void check_known_keys(const toml::table& root, const std::set<std::string>& schema,

@@ -24,6 +24,10 @@ toml::table parse_toml_text(const std::string& text, const std::string& label);
 void apply_override(toml::table& root, const std::string& key, const std::string& value,
                     const std::set<std::string>& schema, const std::string& label);
 
+/// The key of `schema` nearest to `key` by edit distance (entries ending in "[]" aside), "" when none lies
+/// within a few edits: the "did you mean ...?" of an unknown-key message.
+std::string nearest_key(const std::string& key, const std::set<std::string>& schema);
+
 /// Every key of `root` must be in `schema` (indices written as "[]").
 void check_known_keys(const toml::table& root, const std::set<std::string>& schema, const std::string& label);
 

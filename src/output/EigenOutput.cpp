@@ -13,6 +13,15 @@ static std::string describe(const Mode& md) {
   return fmt::format("tip {:+.3f} m, base {:+.4f} m, base tilt x L {:+.4f} m", md.tip, md.base, md.base_tilt);
 }
 
+// A coupled mode: a sloshing one by its free surface, scaled to a wall elevation of 1 m (the structure then
+// moves by millimetres; "tip +1.000 m" described a structure scaled up to 1 m under a huge wave); the others
+// as the structural modes, with their wall elevation.
+static std::string describe_coupled(const Mode& md, double wall) {
+  if (md.kind == "sloshing" && std::abs(wall) > 0)
+    return fmt::format("wall elevation +1 m: tip {:+.3e} m, base {:+.3e} m", md.tip / wall, md.base / wall);
+  return describe(md) + fmt::format(", wall {:+.3g} m", wall);
+}
+
 void print_eigen_table(std::ostream& os, const EigenReport& r) {
   os << fmt::format("monotower eigen: {}   (external: {}, internal: {}; Q = {})\n", r.name, r.hydro_external,
                     r.hydro_internal, r.basis_size);
@@ -30,7 +39,8 @@ void print_eigen_table(std::ostream& os, const EigenReport& r) {
     os << fmt::format("  {:>4}  {:>12}  {:>10}  {:>9}  {}\n", "k", "T_ck [s]", "kind", "slosh E", "shape");
     for (std::size_t k = 0; k < r.coupled.size(); ++k)
       os << fmt::format("  {:>4}  {:>12.6f}  {:>10}  {:>8.1f}%  {}\n", k + 1, r.coupled[k].period,
-                        r.coupled[k].kind, 100 * r.coupled[k].sloshing_energy_share, describe(r.coupled[k]));
+                        r.coupled[k].kind, 100 * r.coupled[k].sloshing_energy_share,
+                        describe_coupled(r.coupled[k], r.coupled_wall_elevation[k]));
   }
   os << "\nHeave\n";
   os << fmt::format("  dry heave period T0 (40)       {:>12.6f} s\n", r.heave_dry_period);
@@ -54,10 +64,13 @@ void print_eigen_table(std::ostream& os, const EigenReport& r) {
 
 std::string eigen_report_json(const EigenReport& r) {
   std::vector<double> ts, tc, ratios;
-  std::vector<std::string> kinds, desc;
+  std::vector<std::string> kinds, desc, coupled_desc;
   for (const auto& m : r.structural) ts.push_back(m.period), desc.push_back(describe(m));
-  for (const auto& m : r.coupled)
+  for (std::size_t k = 0; k < r.coupled.size(); ++k) {
+    const Mode& m = r.coupled[k];
     tc.push_back(m.period), kinds.push_back(m.kind), ratios.push_back(m.sloshing_energy_share);
+    coupled_desc.push_back(describe_coupled(m, r.coupled_wall_elevation[k]));
+  }
   JsonObject hydro;
   hydro.add("external", r.hydro_external).add("internal", r.hydro_internal);
   JsonObject soil;
@@ -74,6 +87,8 @@ std::string eigen_report_json(const EigenReport& r) {
       .add("coupled_periods", tc)
       .add("coupled_kinds", kinds)
       .add("coupled_sloshing_energy_share", ratios)
+      .add("coupled_descriptions", coupled_desc)
+      .add("coupled_wall_elevations", r.coupled_wall_elevation)
       .add("heave_dry_period", r.heave_dry_period)
       .add("heave_period", r.heave_period)
       .add("heave_added_mass_ratio", r.heave_added_mass_ratio)

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/Errors.hpp"
 #include "output/TemporaryFiles.hpp"
@@ -134,10 +135,19 @@ void Hdf5File::write(const std::string& name, const std::vector<Eigen::MatrixXd>
 
 void Hdf5File::write_strings(const std::string& name, const std::vector<std::string>& data,
                              const std::string& description) {
+  write_strings(name, data.size(), 0, data, description);
+}
+
+void Hdf5File::write_strings(const std::string& name, std::size_t rows, std::size_t cols,
+                             const std::vector<std::string>& data, const std::string& description) {
+  // cols == 0: the rank-1 dataset of write_strings(name, data)
+  if (cols > 0 && rows * cols != data.size())
+    throw std::logic_error("write_strings " + name + ": " + std::to_string(data.size()) + " strings for " +
+                           std::to_string(rows) + " x " + std::to_string(cols));
   ensure_groups(name);
   if (file_->nameExists(name)) file_->unlink(name);
-  hsize_t dims[1] = {data.size()};
-  H5::DataSpace space(1, dims);
+  hsize_t dims[2] = {rows, cols};
+  H5::DataSpace space(cols > 0 ? 2 : 1, dims);
   H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
   H5::DataSet ds = file_->createDataSet(name, type, space);
   std::vector<const char*> ptrs;

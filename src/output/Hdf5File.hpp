@@ -43,6 +43,9 @@ class Hdf5File {
              const std::string& description = "");
   void write_strings(const std::string& name, const std::vector<std::string>& data,
                      const std::string& description = "");
+  /// A rows x cols dataset of strings, `data` row-major (rows * cols entries).
+  void write_strings(const std::string& name, std::size_t rows, std::size_t cols,
+                     const std::vector<std::string>& data, const std::string& description = "");
   /// A rows x cols dataset filled row by row (streamed: chunks of rows, fill value NaN), e.g. the samples
   /// of a campaign, so that the writer never holds the whole table.
   void create_table(const std::string& name, std::size_t rows, std::size_t cols, const std::string& units,

@@ -272,4 +272,18 @@ void write_simulation_csv(const std::string& path, const SimulationRecord& r) {
   }
 }
 
+void require_simulate_output(const Hdf5Reader& f, const std::string& path, const std::string& command) {
+  if (f.exists("/time") && f.exists("/tip/displacement")) return;
+  // What wrote it, from the datasets each writer alone makes (EigenOutput, rao, hydro, sweep, campaign).
+  const char* kind = f.exists("/eigen/structural_modes") ? "an eigen file (eigen -o)"
+                     : f.exists("/rao/omega")            ? "a rao file"
+                     : f.exists("/database")             ? "a hydro database file"
+                     : f.exists("/parameter")            ? "a sweep file"
+                     : f.exists("/inputs")               ? "a campaign file"
+                                                         : "no time history (/time, /tip/displacement)";
+  throw InputError(path, "(file)", path,
+                   std::string("not a simulate file: ") + kind + "; " + command +
+                       " reads the output of `monotower simulate`");
+}
+
 }  // namespace monotower

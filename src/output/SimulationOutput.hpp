@@ -31,4 +31,9 @@ void write_simulation(const std::string& path, const Scenario& scenario, const E
 
 void write_simulation_csv(const std::string& path, const SimulationRecord& rec);
 
+class Hdf5Reader;
+/// InputError naming `path` unless the file is a simulate output (a /time axis and /tip/displacement): a
+/// file of eigen, rao, hydro, sweep or campaign is named as such ("not a simulate file") for `command`.
+void require_simulate_output(const Hdf5Reader& file, const std::string& path, const std::string& command);
+
 }  // namespace monotower

@@ -8,6 +8,7 @@
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "core/ValueText.hpp"
+#include "model/ModelKeys.hpp"
 #include "model/TomlAccess.hpp"
 #include "scenario/ScenarioLimits.hpp"
 
@@ -92,10 +93,16 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   toml::table root = parse_toml_text(buffer.str(), path);
   std::vector<Override> model_overrides;
   for (const auto& o : overrides) {
-    if (o.key.rfind("model.", 0) == 0)
+    if (o.key.rfind("model.", 0) == 0) {
       model_overrides.push_back({o.key.substr(6), o.value});
-    else
-      apply_override(root, o.key, o.value, scenario_schema(), path);
+      continue;
+    }
+    // A model key without the prefix: say how to write it rather than "unknown key".
+    if (!scenario_schema().count(normalised_key(o.key)) && find_model_key(o.key))
+      throw InputError("--set " + o.key, o.key, o.value,
+                       "a key of the model, not of the scenario " + path + ": write --set model." + o.key +
+                           "=" + o.value);
+    apply_override(root, o.key, o.value, scenario_schema(), path);
   }
   // [model_overrides] is free-form (model keys, checked by the model loader), so skip it here.
   toml::table checked = root;

@@ -6,6 +6,7 @@
 
 #include "core/Errors.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/SimulationOutput.hpp"
 
 namespace monotower::spectral {
 namespace {
@@ -42,6 +43,7 @@ FileInput read_input(const std::string& path, const VerifyRequest& rq) {
   if (!std::filesystem::exists(path))
     throw InputError(path, "(file)", path, "does not exist: give a simulate output file (.h5)");
   const Hdf5Reader f(path);
+  require_simulate_output(f, path, "verify");
   FileInput in;
   std::string scenario_channel = kDefaultChannel;
   if (f.exists(kExpectedModes)) {

@@ -57,27 +57,32 @@ void print_verification(std::ostream& os, const std::string& file, const Verific
 }
 
 std::string verification_json(const std::string& file, const VerificationReport& r) {
+  // JSON null where a quantity has no value (issue 24): no coupled period, no FFT peak, no pencil estimate,
+  // no logarithmic decrement; the file's datasets keep their 0 / -1 markers (Verification.hpp).
+  const auto given = [](bool has, double v) { return has ? JsonObject::number(v) : std::string("null"); };
   std::vector<JsonObject> modes;
   for (const ModeCheck& m : r.modes) {
+    const bool fft = m.fft_period > 0, pencil = m.pencil_period > 0, coupled = m.coupled_period > 0;
     JsonObject o;
     o.add("label", m.label)
         .add("kind", m.kind)
         .add("direct_period", m.direct_period)
-        .add("coupled_period", m.coupled_period)
-        .add("fft_period", m.fft_period)
-        .add("fft_relative_difference", m.fft_relative)
-        .add("fft_bin_offset", m.fft_bins)
-        .add("pencil_period", m.pencil_period)
-        .add("pencil_relative_difference", m.pencil_relative)
-        .add("pencil_coupled_relative_difference", m.pencil_coupled_relative)
-        .add("damping_ratio", m.damping_ratio)
-        .add("amplitude", m.amplitude)
+        .raw("coupled_period", given(coupled, m.coupled_period))
+        .raw("fft_period", given(fft, m.fft_period))
+        .raw("fft_relative_difference", given(fft, m.fft_relative))
+        .raw("fft_bin_offset", given(fft, m.fft_bins))
+        .raw("pencil_period", given(pencil, m.pencil_period))
+        .raw("pencil_relative_difference", given(pencil, m.pencil_relative))
+        .raw("pencil_coupled_relative_difference", given(pencil && coupled, m.pencil_coupled_relative))
+        .raw("damping_ratio", given(pencil, m.damping_ratio))
+        .raw("amplitude", given(fft, m.amplitude))
         .add("expected", m.expected)
         .add("found", m.found)
         .add("passed", m.passed)
         .add("note", m.note);
     modes.push_back(o);
   }
+  const bool decrement = r.log_decrement_damping >= 0;
   JsonObject o;
   o.add("file", file)
       .add("channel", r.channel)
@@ -87,8 +92,8 @@ std::string verification_json(const std::string& file, const VerificationReport&
       .add("record_length", r.record_length)
       .add("dt", r.dt)
       .add("bin_width", r.bin_width)
-      .add("log_decrement_damping", r.log_decrement_damping)
-      .add("log_decrement_period", r.log_decrement_period)
+      .raw("log_decrement_damping", given(decrement, r.log_decrement_damping))
+      .raw("log_decrement_period", given(decrement, r.log_decrement_period))
       .add("modes", modes)
       .add("passed", r.passed);
   return o.str();

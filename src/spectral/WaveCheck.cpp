@@ -11,6 +11,7 @@
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/SimulationOutput.hpp"
 
 namespace monotower::spectral {
 namespace {
@@ -176,6 +177,7 @@ bool WaveCheckReport::passed() const {
 
 WaveCheckReport check_waves(const std::string& path) {
   Hdf5Reader f(path);
+  require_simulate_output(f, path, "verify --waves");
   if (!f.exists("/wave/elevation"))
     throw InputError(path, "/wave/elevation", "(missing)",
                      "verify --waves needs the output of a run with [waves]");

@@ -50,9 +50,36 @@ def main():
                 if isinstance(dset, h5py.Dataset) and "units" not in dset.attrs:
                     failures.append(f"{name} has no units attribute")
             t = f["/structural_periods"][...]
-            csv_t1 = np.array([float(r["T1"]) for r in rows])
+            csv_t1 = np.array([float(r["T1 [s]"]) for r in rows])
             if not np.allclose(t[:, 0], csv_t1, rtol=1e-9):
                 failures.append(f"T1 in HDF5 {t[:, 0]} and CSV {csv_t1} differ")
+            # Issue 24: every CSV header carries its unit, the parameter's from the model's key table, and the
+            # HDF5 file holds what the CSV holds (T0, Tc0 and the kinds of the coupled modes included).
+            head = list(rows[0].keys())
+            if head[0] != "soil.shear_modulus [N/m^2]":
+                failures.append(f"first CSV column {head[0]!r}, expected the key with its unit")
+            for name in head[1:]:
+                if not (name.endswith(" [s]") or name.endswith("_kind")):
+                    failures.append(f"CSV column {name!r} has no unit")
+            if text(f["/parameter"].attrs.get("units", "")) != "N/m^2":
+                failures.append(f"/parameter units {f['/parameter'].attrs.get('units')!r}, expected N/m^2")
+            for dset, col in (("/heave_dry_period", "T0 [s]"), ("/heave_period", "Tc0 [s]")):
+                if dset not in f:
+                    failures.append(f"{dset} missing (CSV {col})")
+                    continue
+                h = f[dset][...]
+                c = np.array([float(r[col]) for r in rows])
+                if not np.allclose(h, c, rtol=1e-9):
+                    failures.append(f"{dset} {h} and CSV {col} {c} differ")
+            if "/coupled_kinds" not in f:
+                failures.append("/coupled_kinds missing")
+            else:
+                kinds = f["/coupled_kinds"][...]
+                for i, r in enumerate(rows):
+                    for k in range(kinds.shape[1]):
+                        if text(kinds[i, k]) != r[f"Tc{k + 1}_kind"]:
+                            failures.append(f"/coupled_kinds[{i}, {k}] {text(kinds[i, k])!r} != CSV "
+                                            f"{r[f'Tc{k + 1}_kind']!r}")
     for m in failures:
         print("FAIL:", m)
     print(f"sweep HDF5 checked, {len(failures)} failures")
