@@ -35,8 +35,8 @@ cli_run::Run run_in(const fs::path& cwd, const std::string& tag, const std::vect
   for (const auto& a : args) cmd += " '" + a + "'";
   const fs::path out = cwd / (tag + ".out"), err = cwd / (tag + ".err");
   if (!wrapper.empty()) cmd = wrapper + " \"" + cmd + "\"";
-  const std::string line = "cd '" + cwd.string() + "' && " + cmd + " > '" + out.string() + "' 2> '" +
-                           err.string() + "'";
+  const std::string line =
+      "cd '" + cwd.string() + "' && " + cmd + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(line.c_str());
   cli_run::Run r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -44,9 +44,13 @@ cli_run::Run run_in(const fs::path& cwd, const std::string& tag, const std::vect
   r.err = read_file(err);
   return r;
 }
-cli_run::Run run(const std::string& tag, const std::vector<std::string>& args) { return run_in(dir(), tag, args); }
+cli_run::Run run(const std::string& tag, const std::vector<std::string>& args) {
+  return run_in(dir(), tag, args);
+}
 
-bool has(const std::string& text, const std::string& fragment) { return text.find(fragment) != std::string::npos; }
+bool has(const std::string& text, const std::string& fragment) {
+  return text.find(fragment) != std::string::npos;
+}
 int lines(const std::string& text) {
   int n = 0;
   for (char c : text) n += c == '\n';
@@ -77,7 +81,8 @@ TEST_CASE("messages: a model key given to simulate without the model. prefix say
           "[messages]") {
   const auto r = run("no_prefix", {"simulate", source("scenarios/draugen-free-decay.toml"), "--set",
                                    "soil.shear_modulus=1e8"});
-  check_refused(r, {"--set soil.shear_modulus", "1e8", "a key of the model", "--set model.soil.shear_modulus=1e8"});
+  check_refused(
+      r, {"--set soil.shear_modulus", "1e8", "a key of the model", "--set model.soil.shear_modulus=1e8"});
   CHECK(!has(r.err, "unknown key"));
   // With the prefix and a typo: the model loader names the nearest key.
   const auto t = run("prefix_typo", {"simulate", source("scenarios/draugen-free-decay.toml"), "--set",
@@ -86,9 +91,10 @@ TEST_CASE("messages: a model key given to simulate without the model. prefix say
 }
 
 TEST_CASE("messages: a sweep --param typo names --param and the nearest key", "[messages]") {
-  const auto r = run("param_typo", with({"sweep", source("models/draugen.toml"), "--param", "soil.shear_modulos",
-                                         "--from", "1e8", "--to", "2e8", "--count", "2"},
-                                        kStrip));
+  const auto r =
+      run("param_typo", with({"sweep", source("models/draugen.toml"), "--param", "soil.shear_modulos",
+                              "--from", "1e8", "--to", "2e8", "--count", "2"},
+                             kStrip));
   check_refused(r, {"--param", "soil.shear_modulos", "did you mean soil.shear_modulus?"});
   CHECK(!has(r.err, "--set"));
   // The right name in the wrong table.
@@ -103,11 +109,13 @@ TEST_CASE("messages: a sweep --param typo names --param and the nearest key", "[
 
 TEST_CASE("messages: verify on an eigen file says it is not a simulate file", "[messages][verify]") {
   const fs::path eig = dir() / "eigen_for_verify.h5";
-  const auto e = run("eigen_for_verify", with({"eigen", source("models/draugen.toml"), "-o", eig.string()}, kStrip));
+  const auto e =
+      run("eigen_for_verify", with({"eigen", source("models/draugen.toml"), "-o", eig.string()}, kStrip));
   INFO(e.err);
   REQUIRE(e.code == 0);
   const std::string before = read_file(eig);
-  for (const std::vector<std::string>& extra : {std::vector<std::string>{}, std::vector<std::string>{"--waves"}}) {
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, std::vector<std::string>{"--waves"}}) {
     const auto r = run("verify_eigen", with({"verify", eig.string()}, extra));
     check_refused(r, {eig.string(), "not a simulate file", "eigen file"});
     CHECK(!has(r.err, "--channel"));
@@ -122,8 +130,9 @@ TEST_CASE("messages: hydro --count 1 takes equal bounds; the output line names t
   const fs::path cwd = dir() / "hydro_cwd";
   fs::remove_all(cwd);
   fs::create_directories(cwd);
-  const auto r = run_in(cwd, "hydro", {"hydro", source("models/draugen.toml"), "--omega-from", "1", "--omega-to",
-                                       "1", "--count", "1"});
+  const auto r = run_in(
+      cwd, "hydro",
+      {"hydro", source("models/draugen.toml"), "--omega-from", "1", "--omega-to", "1", "--count", "1"});
   INFO(r.out << r.err);
   REQUIRE(r.code == 0);
   CHECK(has(r.out, "default -o output/hydro.h5"));
@@ -131,12 +140,14 @@ TEST_CASE("messages: hydro --count 1 takes equal bounds; the output line names t
   const monotower::Hdf5Reader f((cwd / "output/hydro.h5").string());
   CHECK(f.read("/omega") == std::vector<double>{1.0});
   // --count 1 is one frequency: a second, different bound is refused, naming the rule.
-  check_refused(run_in(cwd, "hydro_two", {"hydro", source("models/draugen.toml"), "--omega-from", "1",
-                                          "--omega-to", "2", "--count", "1"}),
+  check_refused(run_in(cwd, "hydro_two",
+                       {"hydro", source("models/draugen.toml"), "--omega-from", "1", "--omega-to", "2",
+                        "--count", "1"}),
                 {"--omega-from/--omega-to", "--count 1"});
 }
 
-TEST_CASE("messages: --help shows every default; README shows those options as optional", "[messages][defaults]") {
+TEST_CASE("messages: --help shows every default; README shows those options as optional",
+          "[messages][defaults]") {
   struct Case {
     std::string command;
     std::vector<std::string> defaults;  // each as CLI11 prints a captured default: "=VALUE"
@@ -164,15 +175,17 @@ TEST_CASE("messages: --help shows every default; README shows those options as o
     CHECK(has(line, "[-o FILE"));
   }
   CHECK(has(run("help_simulate", {"simulate", "--help"}).out, "wave"));
-  CHECK(has(readme, "eigen MODEL") );
+  CHECK(has(readme, "eigen MODEL"));
   CHECK(has(readme, "[--modes N]"));
 }
 
-TEST_CASE("plausibility: a value outside its usual range warns before the run, naming key, value, unit, range",
-          "[messages][plausibility]") {
-  const auto r = run("water_density", with({"eigen", source("models/draugen.toml"), "--json", "--set",
-                                            "environment.water_density=1.025"},
-                                           kStrip));
+TEST_CASE(
+    "plausibility: a value outside its usual range warns before the run, naming key, value, unit, range",
+    "[messages][plausibility]") {
+  const auto r =
+      run("water_density",
+          with({"eigen", source("models/draugen.toml"), "--json", "--set", "environment.water_density=1.025"},
+               kStrip));
   INFO(r.err);
   CHECK(r.code == 0);
   REQUIRE(lines(r.err) >= 1);
@@ -184,7 +197,8 @@ TEST_CASE("plausibility: a value outside its usual range warns before the run, n
   }
 }
 
-TEST_CASE("plausibility: the usual unit slips warn and the shipped models do not", "[messages][plausibility]") {
+TEST_CASE("plausibility: the usual unit slips warn and the shipped models do not",
+          "[messages][plausibility]") {
   // Every model the project ships (and the import examples) lies in the usual ranges: no false alarm.
   for (const auto& folder : {"models", "models/import-examples"})
     for (const auto& e : fs::directory_iterator(source(folder))) {
@@ -198,10 +212,10 @@ TEST_CASE("plausibility: the usual unit slips warn and the shipped models do not
   struct Slip {
     std::string key, value, unit;
   };
-  for (const Slip& s : {Slip{"soil.shear_modulus", "500", "N/m^2"}, Slip{"tower.segment[1].youngs_modulus", "32.5", "N/m^2"},
-                        Slip{"tower.segment[1].density", "2.45", "kg/m^3"},
-                        Slip{"soil.foundation_radius", "52100", "m"}, Slip{"tower.liquid_density", "1.025", "kg/m^3"},
-                        Slip{"top_body.radius_of_gyration", "28000", "m"}}) {
+  for (const Slip& s :
+       {Slip{"soil.shear_modulus", "500", "N/m^2"}, Slip{"tower.segment[1].youngs_modulus", "32.5", "N/m^2"},
+        Slip{"tower.segment[1].density", "2.45", "kg/m^3"}, Slip{"soil.foundation_radius", "52100", "m"},
+        Slip{"tower.liquid_density", "1.025", "kg/m^3"}, Slip{"top_body.radius_of_gyration", "28000", "m"}}) {
     const std::vector<monotower::Override> o = {{s.key, s.value}};
     std::vector<std::string> warnings;
     const monotower::Model m = monotower::load_model(source("models/draugen.toml"), o, &warnings);
@@ -213,9 +227,11 @@ TEST_CASE("plausibility: the usual unit slips warn and the shipped models do not
   }
 }
 
-TEST_CASE("plausibility: a numerical failure names the inputs most likely responsible", "[messages][plausibility]") {
+TEST_CASE("plausibility: a numerical failure names the inputs most likely responsible",
+          "[messages][plausibility]") {
   // Issue 18: --set soil.shear_modulus=500 (meant as MPa) ended in exit 3 naming no key or value.
-  const auto r = run("soft_soil", {"eigen", source("models/draugen.toml"), "--set", "soil.shear_modulus=500"});
+  const auto r =
+      run("soft_soil", {"eigen", source("models/draugen.toml"), "--set", "soil.shear_modulus=500"});
   INFO(r.err);
   if (r.code == 3) {
     const std::string last = r.err.substr(r.err.rfind("numerical failure"));
@@ -226,7 +242,8 @@ TEST_CASE("plausibility: a numerical failure names the inputs most likely respon
     CHECK(has(r.err, "soil.shear_modulus = 500 N/m^2"));
   }
   // Nothing implausible: the keys changed from the model file are named instead.
-  const monotower::Model m = monotower::load_model(source("models/draugen.toml"), {{"soil.shear_modulus", "3e8"}});
+  const monotower::Model m =
+      monotower::load_model(source("models/draugen.toml"), {{"soil.shear_modulus", "3e8"}});
   const std::string s = monotower::suspect_inputs(m);
   CHECK(has(s, "no input lies outside its usual range"));
   CHECK(has(s, "soil.shear_modulus = 3e8"));
@@ -234,10 +251,10 @@ TEST_CASE("plausibility: a numerical failure names the inputs most likely respon
 }
 
 TEST_CASE("progress: '\\r' only when stderr is a terminal", "[messages]") {
-  const std::vector<std::string> sweep = with({"sweep", source("models/draugen.toml"), "--param",
-                                               "soil.shear_modulus", "--from", "3e8", "--to", "5e8", "--count", "3",
-                                               "-o", (dir() / "progress.csv").string()},
-                                              kStrip);
+  const std::vector<std::string> sweep =
+      with({"sweep", source("models/draugen.toml"), "--param", "soil.shear_modulus", "--from", "3e8", "--to",
+            "5e8", "--count", "3", "-o", (dir() / "progress.csv").string()},
+           kStrip);
   const auto file = run("progress_file", sweep);
   INFO(file.err);
   REQUIRE(file.code == 0);
@@ -278,9 +295,9 @@ TEST_CASE("output paths: [output] file is relative to the working directory, mod
 
 TEST_CASE("rao: the CSV columns carry the sea-state channel names", "[messages][vocabulary]") {
   const fs::path csv = dir() / "rao_names.csv";
-  const auto r = run("rao_names", {"rao", source("models/draugen.toml"), "--omega-from", "0.5", "--omega-to", "0.6",
-                                   "--count", "2", "--height", "100", "--sea-state", "jonswap:hs=2,tp=8", "-o",
-                                   csv.string()});
+  const auto r = run("rao_names", {"rao", source("models/draugen.toml"), "--omega-from", "0.5", "--omega-to",
+                                   "0.6", "--count", "2", "--height", "100", "--sea-state",
+                                   "jonswap:hs=2,tp=8", "-o", csv.string()});
   INFO(r.err);
   REQUIRE(r.code == 0);
   std::ifstream in(csv);

@@ -54,8 +54,8 @@ class Progress {
     const double rate = double(done_ - start_done_) / std::max(elapsed, 1e-9);
     const double eta = rate > 0 ? double(total_ - done_) / rate : 0;
     line_.update(double(done_) / double(std::max<std::int64_t>(total_, 1)),
-                 fmt::format("campaign {}: {}/{} samples, {} failed, {:.1f} s elapsed, ETA {:.0f} s   ", name_,
-                             done_, total_, failed_, elapsed, eta));
+                 fmt::format("campaign {}: {}/{} samples, {} failed, {:.1f} s elapsed, ETA {:.0f} s   ",
+                             name_, done_, total_, failed_, elapsed, eta));
   }
   void finish() { line_.finish(); }
   std::int64_t failed() const { return failed_; }
@@ -96,8 +96,9 @@ void check_headers(const Campaign& c, const std::vector<std::string>& journals, 
     std::string name = journals.front();
     const std::string mine = fmt::format(".shard-{}-of-{}.", first_shard, shards);
     const auto at = name.rfind(mine);
-    name = at == std::string::npos ? fmt::format("shard {} of {}", k, shards)
-                                   : name.replace(at, mine.size(), fmt::format(".shard-{}-of-{}.", k, shards));
+    name = at == std::string::npos
+               ? fmt::format("shard {} of {}", k, shards)
+               : name.replace(at, mine.size(), fmt::format(".shard-{}-of-{}.", k, shards));
     throw InputError(name, "(file)", fmt::format("shard {}/{}", k, shards),
                      fmt::format("not given: merge needs every shard 0..{} of {} (this one holds samples {}, "
                                  "{}, ...)",

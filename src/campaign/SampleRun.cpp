@@ -9,9 +9,9 @@
 #include <mutex>
 
 #include "core/Errors.hpp"
-#include "model/ModelKeys.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
+#include "model/ModelKeys.hpp"
 #include "output/Hdf5File.hpp"
 #include "scenario/Scenario.hpp"
 #include "spectral/VerificationFile.hpp"

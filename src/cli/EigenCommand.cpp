@@ -92,7 +92,8 @@ void register_eigen(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_option("--modes", args->modes, "number of structural modes reported (default 8)")
       ->check(CLI::Range(1, 100));
   runners.push_back({cmd, [args] {
-                       return naming_suspects([&] { return run_eigen(*args); }, [&] { return args->model.suspects; });
+                       return naming_suspects([&] { return run_eigen(*args); },
+                                              [&] { return args->model.suspects; });
                      }});
 }
 

@@ -77,8 +77,8 @@ int run_hydro(const HydroArgs& a) {
       "wrote {} ({} frequencies {:.4g}..{:.4g} rad/s{}{}, Q = {}, external level {}; database key {} from {}, "
       "{} panels, {} fresh solves)\n",
       a.output, grid.size(), grid.front(), grid.back(), a.grid.defaults_note(),
-      a.output_given ? "" : ", default -o " + a.output, db.added_mass_infinity().rows(), name_of(db.level(), kHydroLevelNames), db.key(),
-      hydro.origin, db.panels().size(), db.fresh_solves());
+      a.output_given ? "" : ", default -o " + a.output, db.added_mass_infinity().rows(),
+      name_of(db.level(), kHydroLevelNames), db.key(), hydro.origin, db.panels().size(), db.fresh_solves());
   return 0;
 }
 
@@ -94,7 +94,8 @@ void register_hydro(CLI::App& app, std::vector<CommandRunner>& runners) {
       ->capture_default_str()
       ->each([args](const std::string&) { args->output_given = true; });
   runners.push_back({cmd, [args] {
-                       return naming_suspects([&] { return run_hydro(*args); }, [&] { return args->model.suspects; });
+                       return naming_suspects([&] { return run_hydro(*args); },
+                                              [&] { return args->model.suspects; });
                      }});
 }
 

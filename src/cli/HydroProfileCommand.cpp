@@ -18,11 +18,11 @@
 
 #include "basis/BeamBasis.hpp"
 #include "cli/Commands.hpp"
+#include "cli/ModelOptions.hpp"
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "geometry/TowerGeometry.hpp"
 #include "hydro/ExternalTrefftz.hpp"
-#include "cli/ModelOptions.hpp"
 #include "model/ModelFile.hpp"
 #include "output/TextFile.hpp"
 

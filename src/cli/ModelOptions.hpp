@@ -49,9 +49,10 @@ struct OmegaGrid {
       if (!(from > 0) || !std::isfinite(from))
         throw InputError(file, "--omega-from", number_text(from), "must be > 0 and finite (rad/s)");
       if (to_given && to != from)
-        throw InputError(file, "--omega-from/--omega-to", number_text(from) + " .. " + number_text(to),
-                         "--count 1 is the one frequency --omega-from: give --omega-to equal to it or leave it "
-                         "out");
+        throw InputError(
+            file, "--omega-from/--omega-to", number_text(from) + " .. " + number_text(to),
+            "--count 1 is the one frequency --omega-from: give --omega-to equal to it or leave it "
+            "out");
       return {from};
     }
     if (!(from > 0) || !(to > from) || !std::isfinite(to))
@@ -96,7 +97,8 @@ struct ModelOptions {
   void add_to(CLI::App* cmd) {
     cmd->add_option("model", path, "model file (TOML), e.g. models/draugen.toml")->required();
     cmd->add_option("--set", sets, "override a model key: --set soil.shear_modulus=2.456e8 (repeatable)");
-    cmd->add_option("--external", external, "external sea-water level: strip | trefftz")->capture_default_str();
+    cmd->add_option("--external", external, "external sea-water level: strip | trefftz")
+        ->capture_default_str();
     cmd->add_option("--internal", internal, "contained-liquid level: strip | trefftz")->capture_default_str();
     add_hydro_options(cmd, hydro);
   }

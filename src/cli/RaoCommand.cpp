@@ -77,8 +77,10 @@ std::vector<SeaStateChannel> response_channels(const FrequencyResponse& r, const
 std::string csv_unit(const std::string& units) {
   std::string s;
   for (char ch : units) {
-    if (ch == '/') s += '_';
-    else if (ch != ' ' && ch != '^') s += ch;
+    if (ch == '/')
+      s += '_';
+    else if (ch != ' ' && ch != '^')
+      s += ch;
   }
   return s;
 }
@@ -303,7 +305,8 @@ void register_rao(CLI::App& app, std::vector<CommandRunner>& runners) {
                   "s, duration for the most probable maximum with --sea-state (default 10800)")
       ->each([args](const std::string&) { args->duration_set = true; });
   runners.push_back({cmd, [args] {
-                       return naming_suspects([&] { return run_rao(*args); }, [&] { return args->model.suspects; });
+                       return naming_suspects([&] { return run_rao(*args); },
+                                              [&] { return args->model.suspects; });
                      }});
 }
 

@@ -164,9 +164,10 @@ void register_simulate(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_option(
       "--set", args->sets,
       "override a scenario key (simulation.duration=600) or a model key (model.soil.shear_modulus=...)");
-  cmd->add_option("-o,--output", args->output,
-                  "HDF5 output file (default: the scenario's [output] file, else output/<name>.h5; a relative "
-                  "path is relative to the working directory)");
+  cmd->add_option(
+      "-o,--output", args->output,
+      "HDF5 output file (default: the scenario's [output] file, else output/<name>.h5; a relative "
+      "path is relative to the working directory)");
   cmd->add_flag("--csv", args->csv, "also write the time histories as CSV");
   cmd->add_flag("--verify", args->verify, "run the spectral check (verify) on the output file at the end");
   cmd->add_option("--external", args->external, "external sea-water level: strip | trefftz");

@@ -85,7 +85,8 @@ int run_sweep(const SweepArgs& a) {
       } catch (const InputError& e) {  // the value of --param was set as "--set KEY": say --param
         std::string m = e.what();
         const std::string set = "--set " + a.param;
-        if (m.rfind(set, 0) == 0) m = "--param " + a.param + " = " + overrides.back().value + m.substr(set.size());
+        if (m.rfind(set, 0) == 0)
+          m = "--param " + a.param + " = " + overrides.back().value + m.substr(set.size());
         throw InputError(m);
       }
     }();
@@ -98,9 +99,9 @@ int run_sweep(const SweepArgs& a) {
           return 0;
         },
         [&] { return suspect_inputs(model); });
-    progress.update(double(i + 1) / double(values.size()),
-                    fmt::format("sweep {}: {}/{}  {} = {:.6g}", model.name, i + 1, values.size(), a.param,
-                                values[i]));
+    progress.update(
+        double(i + 1) / double(values.size()),
+        fmt::format("sweep {}: {}/{}  {} = {:.6g}", model.name, i + 1, values.size(), a.param, values[i]));
   }
   progress.finish();
   databases.store_all();
@@ -112,7 +113,8 @@ int run_sweep(const SweepArgs& a) {
     csv << column(a.param, key.unit);
     for (std::size_t k = 0; k < nt; ++k) csv << "," << column(fmt::format("T{}", k + 1), "s");
     for (std::size_t k = 0; k < ns; ++k) csv << "," << column(fmt::format("Ts{}", k + 1), "s");
-    for (std::size_t k = 0; k < nc; ++k) csv << "," << column(fmt::format("Tc{}", k + 1), "s") << ",Tc" << k + 1 << "_kind";
+    for (std::size_t k = 0; k < nc; ++k)
+      csv << "," << column(fmt::format("Tc{}", k + 1), "s") << ",Tc" << k + 1 << "_kind";
     csv << "," << column("T0", "s") << "," << column("Tc0", "s") << "\n";
     for (std::size_t i = 0; i < reports.size(); ++i) {
       const auto& r = reports[i];
@@ -156,8 +158,9 @@ int run_sweep(const SweepArgs& a) {
   std::vector<std::string> kinds;
   for (const auto& r : reports)
     for (std::size_t k = 0; k < nc; ++k) kinds.push_back(r.coupled[k].kind);
-  f.write_strings("/coupled_kinds", reports.size(), nc, kinds,
-                  "kind of each coupled mode per parameter value: structural, sloshing or mixed (CSV Tc<k>_kind)");
+  f.write_strings(
+      "/coupled_kinds", reports.size(), nc, kinds,
+      "kind of each coupled mode per parameter value: structural, sloshing or mixed (CSV Tc<k>_kind)");
   f.write("/coupled_sloshing_share",
           table([](const EigenReport& r, std::size_t k) { return r.coupled[k].sloshing_energy_share; }, nc),
           "1", "kinetic-energy share of the sloshing modes per coupled mode");

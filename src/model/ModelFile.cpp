@@ -59,8 +59,8 @@ void collect_implausible(const toml::node& n, const std::string& path, std::vect
 
 // The inputs outside their usual range, as warnings (naming --set for an overridden key) and, farthest
 // first, as the suspects of a numerical failure.
-void note_implausible(const toml::table& root, const std::vector<Override>& overrides, const std::string& label,
-                      Model& m) {
+void note_implausible(const toml::table& root, const std::vector<Override>& overrides,
+                      const std::string& label, Model& m) {
   std::vector<ImplausibleInput> odd;
   collect_implausible(root, "", odd);
   const SectionTable& st = m.tower.sections;
@@ -136,6 +136,7 @@ Model load_model_text(const std::string& text, const std::string& label,
   check_known_keys(root, schema, label);
 
   TomlReader r(root, label);
+  r.set_units(model_key_unit);  // messages name the key's unit (ModelKeys.hpp)
   Model m;
   m.source_file = label;
   for (const auto& o : overrides) m.overridden.push_back(o.key + " = " + o.value);
@@ -345,8 +346,8 @@ Model load_model_text(const std::string& text, const std::string& label,
       const auto &a = t.profile[i - 1], &b = t.profile[i];
       if (a.z < zf + t.smoothing && b.z > zf - t.smoothing && b.z > a.z && a.inner_radius != b.inner_radius) {
         m.warnings.push_back(label + ": tower.inner_liquid_level = " + number_text(zf) +
-                            ": R_i is not constant at the inner free surface; eq. (63) assumes an upright "
-                            "cylinder there");
+                             ": R_i is not constant at the inner free surface; eq. (63) assumes an upright "
+                             "cylinder there");
         break;
       }
     }

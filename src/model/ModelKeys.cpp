@@ -22,10 +22,11 @@ using K = ModelKey::Kind;
 const std::vector<ModelKey> kModelKeys = {
     {"name", K::Value, "", kNone, kNone, false, "", -1},
     {"environment", K::Table, "", kNone, kNone, false, "", -1},
-    {"environment.gravity", K::Value, "m/s^2", 9.7, 9.9, true, "9.78-9.83 on the Earth's surface; 0: a dry tower",
-     -1},
+    {"environment.gravity", K::Value, "m/s^2", 9.7, 9.9, true,
+     "9.78-9.83 on the Earth's surface; 0: a dry tower", -1},
     {"environment.sea_depth", K::Value, "m", 5, 1000, true, "offshore sites; 0: no sea water", -1},
-    {"environment.water_density", K::Value, "kg/m^3", 990, 1050, false, "fresh to sea water, 1025 typical", -1},
+    {"environment.water_density", K::Value, "kg/m^3", 990, 1050, false, "fresh to sea water, 1025 typical",
+     -1},
     {"tower", K::Table, "", kNone, kNone, false, "", -1},
     {"tower.length", K::Value, "m", 10, 1000, false, "towers of 10 m to 1 km", -1},
     {"tower.caisson_height", K::Value, "m", 0.5, 500, false, "caissons and transition pieces", -1},
@@ -185,8 +186,8 @@ std::string suspect_inputs(const Model& model) {
   const bool odd = !model.implausible.empty();
   const std::vector<std::string>& items = odd ? model.implausible : model.overridden;
   if (items.empty()) return "";
-  std::string s = odd ? "; most likely responsible: " : "; no input lies outside its usual range; changed from " +
-                                                            model.source_file + ": ";
+  std::string s = odd ? "; most likely responsible: "
+                      : "; no input lies outside its usual range; changed from " + model.source_file + ": ";
   const std::size_t most = 3;
   for (std::size_t i = 0; i < items.size() && i < most; ++i) s += (i ? "; " : "") + items[i];
   if (items.size() > most) s += " (and " + std::to_string(items.size() - most) + " more)";

@@ -93,8 +93,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 std::string unknown_key_rule(const std::string& key, const std::set<std::string>& schema,
                              const std::string& what) {
   const std::string near = nearest_key(key, schema);
-  return "unknown key" + (near.empty() ? std::string() : ": did you mean " + near + "?") + " (see README for " +
-         what + ")";
+  return "unknown key" + (near.empty() ? std::string() : ": did you mean " + near + "?") +
+         " (see README for " + what + ")";
 }
 
 void walk(const toml::table& t, const std::string& prefix, const std::set<std::string>& schema,
@@ -199,6 +199,11 @@ const toml::node* TomlReader::find(const std::string& key) const {
   return cur;
 }
 
+std::string TomlReader::unit_text(const std::string& key) const {
+  const std::string u = unit_of_ ? unit_of_(key) : "";
+  return u.empty() ? "SI units" : u;
+}
+
 bool TomlReader::has(const std::string& key) const { return find(key) != nullptr; }
 
 std::string TomlReader::show(const toml::node& n) const { return node_text(n); }
@@ -209,10 +214,10 @@ std::string TomlReader::show_key(const std::string& key) const {
 
 double TomlReader::number(const std::string& key, Rule rule) const {
   auto n = find(key);
-  if (!n) throw InputError(label_, key, "(missing)", "required key: give a number in SI units");
+  if (!n) throw InputError(label_, key, "(missing)", "required key: give a number (" + unit_text(key) + ")");
   auto v = n->value<double>();
   if (!v || !(n->is_floating_point() || n->is_integer()))
-    throw InputError(label_, key, node_text(*n), "must be a number (SI units)");
+    throw InputError(label_, key, node_text(*n), "must be a number (" + unit_text(key) + ")");
   const double x = *v;
   if (!std::isfinite(x)) throw InputError(label_, key, node_text(*n), "must be finite");
   if (rule == Rule::Positive && !(x > 0)) throw InputError(label_, key, node_text(*n), "must be > 0");

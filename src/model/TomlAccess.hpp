@@ -34,6 +34,8 @@ void check_known_keys(const toml::table& root, const std::set<std::string>& sche
 class TomlReader {
  public:
   TomlReader(const toml::table& root, std::string label) : root_(root), label_(std::move(label)) {}
+  /// The unit of a key, for the messages of number() ("must be a number (N/m^2)"); unset: "SI units".
+  void set_units(std::string (*unit_of)(const std::string& key)) { unit_of_ = unit_of; }
   bool has(const std::string& key) const;
   double number(const std::string& key, Rule rule) const;
   double number_or(const std::string& key, double fallback, Rule rule) const;
@@ -62,8 +64,10 @@ class TomlReader {
 
  private:
   const toml::node* find(const std::string& key) const;
+  std::string unit_text(const std::string& key) const;
   const toml::table& root_;
   std::string label_;
+  std::string (*unit_of_)(const std::string& key) = nullptr;
 };
 
 }  // namespace monotower

@@ -99,9 +99,9 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
     }
     // A model key without the prefix: say how to write it rather than "unknown key".
     if (!scenario_schema().count(normalised_key(o.key)) && find_model_key(o.key))
-      throw InputError("--set " + o.key, o.key, o.value,
-                       "a key of the model, not of the scenario " + path + ": write --set model." + o.key +
-                           "=" + o.value);
+      throw InputError(
+          "--set " + o.key, o.key, o.value,
+          "a key of the model, not of the scenario " + path + ": write --set model." + o.key + "=" + o.value);
     apply_override(root, o.key, o.value, scenario_schema(), path);
   }
   // [model_overrides] is free-form (model keys, checked by the model loader), so skip it here.
