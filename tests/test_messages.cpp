@@ -28,13 +28,14 @@ using cli_run::read_file;
 fs::path dir() { return cli_run::work_dir("test_messages_files"); }
 std::string source(const std::string& rel) { return (fs::path(MONOTOWER_SOURCE_DIR) / rel).string(); }
 
-/// `monotower ARGS...` run in `cwd` (a single-quoted shell line; stdout, stderr to cwd/tag.out, .err).
+/// `monotower ARGS...` run in `cwd` (a single-quoted shell line; stdout, stderr to cwd/tag.out, .err);
+/// `terminal`: under a pseudo-terminal of util-linux `script`, which copies the terminal's bytes to stdout.
 cli_run::Run run_in(const fs::path& cwd, const std::string& tag, const std::vector<std::string>& args,
-                    const std::string& wrapper = "") {
+                    bool terminal = false) {
   std::string cmd = "'" + std::string(MONOTOWER_BINARY) + "'";
   for (const auto& a : args) cmd += " '" + a + "'";
   const fs::path out = cwd / (tag + ".out"), err = cwd / (tag + ".err");
-  if (!wrapper.empty()) cmd = wrapper + " \"" + cmd + "\"";
+  if (terminal) cmd = "script -qec \"" + cmd + "\" /dev/null";
   const std::string line =
       "cd '" + cwd.string() + "' && " + cmd + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(line.c_str());
@@ -139,10 +140,9 @@ TEST_CASE("messages: hydro --count 1 takes equal bounds; the output line names t
   REQUIRE(fs::exists(cwd / "output/hydro.h5"));
   const monotower::Hdf5Reader f((cwd / "output/hydro.h5").string());
   CHECK(f.read("/omega") == std::vector<double>{1.0});
-  // --count 1 is one frequency: a second, different bound is refused, naming the rule.
-  check_refused(run_in(cwd, "hydro_two",
-                       {"hydro", source("models/draugen.toml"), "--omega-from", "1", "--omega-to", "2",
-                        "--count", "1"}),
+  // --count 1 is the frequency --omega-from; bounds in the wrong order are refused, naming the rule.
+  check_refused(run_in(cwd, "hydro_reversed", {"hydro", source("models/draugen.toml"), "--omega-from", "2",
+                                               "--omega-to", "1", "--count", "1"}),
                 {"--omega-from/--omega-to", "--count 1"});
 }
 
@@ -262,7 +262,7 @@ TEST_CASE("progress: '\\r' only when stderr is a terminal", "[messages]") {
   CHECK(has(file.err, "sweep draugen: 3/3"));
   // Under a pseudo-terminal (util-linux `script`), the line is rewritten in place.
   if (std::system("command -v script > /dev/null 2>&1") == 0) {
-    const auto tty = run_in(dir(), "progress_tty", sweep, "script -qec");
+    const auto tty = run_in(dir(), "progress_tty", sweep, true);
     INFO(tty.out);
     CHECK(tty.code == 0);
     CHECK(has(tty.out, "\rsweep draugen: 3/3"));  // script copies the terminal's bytes to its stdout

@@ -82,7 +82,9 @@ void register_campaign(CLI::App& app, std::vector<CommandRunner>& runners) {
   auto a = std::make_shared<CampaignArgs>();
   CLI::App* cmd = app.add_subcommand("campaign", "uncertainty / parameter study over many samples (HDF5)");
   cmd->add_option("file", a->file, "campaign file (TOML), e.g. scenarios/campaigns/draugen-uncertainty.toml");
-  cmd->add_option("-j,--jobs", a->threads, "worker threads per process")->check(CLI::Range(1, 256));
+  cmd->add_option("-j,--jobs", a->threads, "worker threads per process")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   cmd->add_option("-o,--output", a->output, "campaign HDF5 file (default output/<name>.h5)");
   cmd->add_flag("--csv", a->csv, "also write inputs and outputs as CSV beside the HDF5 file");
   cmd->add_option("--shard", a->shard,

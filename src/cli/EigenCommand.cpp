@@ -89,8 +89,9 @@ void register_eigen(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_option("-o,--output", args->output, "write mode shapes W(z) to this HDF5 file");
   cmd->add_option("--height", args->heights,
                   "section height z (m) for the per-mode shear and bending moment in -o (repeatable)");
-  cmd->add_option("--modes", args->modes, "number of structural modes reported (default 8)")
-      ->check(CLI::Range(1, 100));
+  cmd->add_option("--modes", args->modes, "number of structural modes reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   runners.push_back({cmd, [args] {
                        return naming_suspects([&] { return run_eigen(*args); },
                                               [&] { return args->model.suspects; });

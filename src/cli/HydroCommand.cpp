@@ -74,11 +74,12 @@ int run_hydro(const HydroArgs& a) {
   f.commit();
   store_hydro(hydro);
   std::cout << fmt::format(
-      "wrote {} ({} frequencies {:.4g}..{:.4g} rad/s{}{}, Q = {}, external level {}; database key {} from {}, "
+      "wrote {} ({} {} {:.4g}..{:.4g} rad/s{}{}, Q = {}, external level {}; database key {} from {}, "
       "{} panels, {} fresh solves)\n",
-      a.output, grid.size(), grid.front(), grid.back(), a.grid.defaults_note(),
-      a.output_given ? "" : ", default -o " + a.output, db.added_mass_infinity().rows(),
-      name_of(db.level(), kHydroLevelNames), db.key(), hydro.origin, db.panels().size(), db.fresh_solves());
+      a.output, grid.size(), grid.size() == 1 ? "frequency" : "frequencies", grid.front(), grid.back(),
+      a.grid.defaults_note(), a.output_given ? "" : ", default -o " + a.output,
+      db.added_mass_infinity().rows(), name_of(db.level(), kHydroLevelNames), db.key(), hydro.origin,
+      db.panels().size(), db.fresh_solves());
   return 0;
 }
 

@@ -132,11 +132,13 @@ void register_hydro_profile(CLI::App& app, std::vector<CommandRunner>& runners) 
   cmd->add_option("model", args->path, "model file (TOML), e.g. models/draugen.toml")->required();
   cmd->add_option("--set", args->sets, "override a model key (repeatable)");
   cmd->add_option("--period", args->period, "trial period T, s (inf: the rigid-lid limit)")->required();
-  cmd->add_option("-o,--output", args->output, "CSV file");
+  cmd->add_option("-o,--output", args->output, "CSV file, relative to the working directory")
+      ->capture_default_str();
   cmd->add_option("--function", args->functions,
                   "basis function, 1-based (repeatable; default xi_1, xi_2 and the first of set (59))");
   cmd->add_option("--points", args->points, "uniform heights in (0, d) (l2 is added from both sides)")
-      ->check(CLI::Range(2, 100000));
+      ->check(CLI::Range(2, 100000))
+      ->capture_default_str();
   cmd->add_option("--variant", args->variant, "Trefftz variant: outgoing | paper | matched");
   runners.push_back({cmd, [args] { return run_hydro_profile(*args); }});
 }

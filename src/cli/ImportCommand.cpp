@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/Commands.hpp"
+#include "cli/ModelOptions.hpp"
 #include "model/ModelFile.hpp"
 #include "model/TowerImport.hpp"
 #include "output/TextFile.hpp"
@@ -22,7 +23,9 @@ struct ImportArgs {
 
 int finish(const ImportedTower& t, const ImportArgs& a) {
   const std::string text = imported_model_toml(t, a.radius);
-  load_model_text(text, a.output);  // the file written is a valid model (its own checks)
+  // The file written is a valid model (its own checks); a value outside its usual range (a deck in other
+  // units than SI) is named now, once.
+  print_warnings(load_model_text(text, a.output));
   if (!a.sections_file.empty()) {
     // The model refers to the CSV by its path relative to the model file's folder (how it is read back).
     namespace fs = std::filesystem;

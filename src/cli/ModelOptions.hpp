@@ -34,7 +34,7 @@ struct OmegaGrid {
     cmd->add_option("--omega-from", from, "first angular frequency, rad/s")
         ->capture_default_str()
         ->each([this](const std::string&) { from_given = true; });
-    cmd->add_option("--omega-to", to, "last angular frequency, rad/s (with --count 1: equal to --omega-from)")
+    cmd->add_option("--omega-to", to, "last angular frequency, rad/s (with --count 1: --omega-from alone is used)")
         ->capture_default_str()
         ->each([this](const std::string&) { to_given = true; });
     cmd->add_option("--count", count, count_help)
@@ -42,24 +42,17 @@ struct OmegaGrid {
         ->capture_default_str()
         ->each([this](const std::string&) { count_given = true; });
   }
-  /// The grid; InputError naming `file` unless 0 < from < to < inf, or (count 1: the one frequency from)
-  /// 0 < from < inf with --omega-to left out or equal.
+  /// The grid; InputError naming `file` unless 0 < from < to < inf, or with count 1 (the one frequency
+  /// from, as the output line says) 0 < from <= to < inf: equal bounds are the natural way to ask for one.
   std::vector<double> values(const std::string& file) const {
-    if (count == 1) {
-      if (!(from > 0) || !std::isfinite(from))
-        throw InputError(file, "--omega-from", number_text(from), "must be > 0 and finite (rad/s)");
-      if (to_given && to != from)
-        throw InputError(
-            file, "--omega-from/--omega-to", number_text(from) + " .. " + number_text(to),
-            "--count 1 is the one frequency --omega-from: give --omega-to equal to it or leave it "
-            "out");
-      return {from};
-    }
-    if (!(from > 0) || !(to > from) || !std::isfinite(to))
+    const bool ordered = count == 1 ? to >= from : to > from;
+    if (!(from > 0) || !ordered || !std::isfinite(to))
       throw InputError(file, "--omega-from/--omega-to", number_text(from) + " .. " + number_text(to),
-                       "need 0 < omega-from < omega-to (rad/s), or --count 1 with omega-to = omega-from");
+                       count == 1 ? "need 0 < omega-from <= omega-to (rad/s); --count 1 is omega-from alone"
+                                  : "need 0 < omega-from < omega-to (rad/s), or --count 1 with omega-to = "
+                                    "omega-from");
     std::vector<double> w;
-    for (int i = 0; i < count; ++i) w.push_back(from + (to - from) * i / (count - 1));
+    for (int i = 0; i < count; ++i) w.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
     return w;
   }
   /// ", default --omega-from 0.2 --count 200" for the options left at their defaults ("" when all given).

@@ -250,10 +250,10 @@ int run_rao(const RaoArgs& a) {
     }
     f.commit();
   }
-  std::cout << fmt::format("wrote {} ({} frequencies {:.4g}..{:.4g} rad/s{}{}, Q = {}, Q_s = {}); ", a.output,
-                           grid.size(), grid.front(), grid.back(), a.grid.defaults_note(),
-                           a.output_given ? "" : ", default -o " + a.output, an.basis().size(),
-                           an.sloshing().count());
+  std::cout << fmt::format(
+      "wrote {} ({} {} {:.4g}..{:.4g} rad/s{}{}, Q = {}, Q_s = {}); ", a.output, grid.size(),
+      grid.size() == 1 ? "frequency" : "frequencies", grid.front(), grid.back(), a.grid.defaults_note(),
+      a.output_given ? "" : ", default -o " + a.output, an.basis().size(), an.sloshing().count());
   if (r.base_loads)
     std::cout << fmt::format("base loads: soil reactions = global equilibrium to {:.2e}\n", eq);
   else

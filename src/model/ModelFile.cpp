@@ -22,6 +22,17 @@ namespace {
 // Every number of the file (after overrides) against its usual range (ModelKeys.hpp): the keys of tables,
 // the entries of arrays of tables ([[tower.segment]]), of numbers (tower.sections.z: the first entry outside
 // its range, with a count of the others) and of rows (tower.profile's [z, R_e, R_i], by column).
+// The entries of the array `key` against its range: the first one outside, with a count of the others (a
+// column in the wrong unit is one line, not one per station).
+void check_entries(const std::string& key, const std::vector<double>& v, std::vector<ImplausibleInput>& out) {
+  std::vector<ImplausibleInput> entries;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    check_plausible(key + "[" + std::to_string(i) + "]", v[i], entries);
+  if (entries.empty()) return;
+  entries.front().more = int(entries.size()) - 1;
+  out.push_back(entries.front());
+}
+
 void collect_implausible(const toml::node& n, const std::string& path, std::vector<ImplausibleInput>& out) {
   if (auto t = n.as_table()) {
     for (const auto& [k, v] : *t)
@@ -34,7 +45,7 @@ void collect_implausible(const toml::node& n, const std::string& path, std::vect
   }
   const toml::array* a = n.as_array();
   if (!a) return;
-  std::vector<ImplausibleInput> entries;
+  std::vector<double> numbers;
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::node& e = *a->get(i);
     const std::string at = path + "[" + std::to_string(i) + "]";
@@ -48,13 +59,10 @@ void collect_implausible(const toml::node& n, const std::string& path, std::vect
         if (x) check_plausible(at + "." + std::string(k.key).substr(prefix.size()), *x, out);
       }
     } else if (auto x = e.value<double>()) {
-      check_plausible(at, *x, entries);
+      numbers.push_back(*x);
     }
   }
-  if (!entries.empty()) {
-    entries.front().more = int(entries.size()) - 1;
-    out.push_back(entries.front());
-  }
+  check_entries(path, numbers, out);
 }
 
 // The inputs outside their usual range, as warnings (naming --set for an overridden key) and, farthest
@@ -65,16 +73,10 @@ void note_implausible(const toml::table& root, const std::vector<Override>& over
   collect_implausible(root, "", odd);
   const SectionTable& st = m.tower.sections;
   if (!st.file.empty()) {  // a table read from a CSV file: its columns, under their model-file names
-    const auto column = [&](const char* key, const std::vector<double>& v) {
-      std::vector<ImplausibleInput> entries;
-      for (std::size_t i = 0; i < v.size(); ++i)
-        check_plausible(std::string(key) + "[" + std::to_string(i) + "]", v[i], entries);
-      if (!entries.empty()) entries.front().more = int(entries.size()) - 1, odd.push_back(entries.front());
-    };
-    column("tower.sections.z", st.z);
-    column("tower.sections.mass_per_length", st.mass_per_length);
-    column("tower.sections.bending_stiffness", st.bending_stiffness);
-    column("tower.sections.rotary_inertia", st.rotary_inertia);
+    check_entries("tower.sections.z", st.z, odd);
+    check_entries("tower.sections.mass_per_length", st.mass_per_length, odd);
+    check_entries("tower.sections.bending_stiffness", st.bending_stiffness, odd);
+    check_entries("tower.sections.rotary_inertia", st.rotary_inertia, odd);
   }
   for (const auto& in : odd) {
     bool set = false;

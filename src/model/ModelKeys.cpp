@@ -152,8 +152,8 @@ std::set<std::string> model_schema() {
 
 std::string ImplausibleInput::text() const {
   const std::string unit = row->unit[0] ? std::string(" ") + row->unit : "";
-  std::string s = key + " = " + number_text(value) + unit + " (usual " + number_text(row->low, 3) + ".." +
-                  number_text(row->high, 3) + unit;
+  std::string s = key + " = " + number_text(value) + unit + " (usual " + number_text(row->low, 6) + ".." +
+                  number_text(row->high, 6) + unit;
   if (row->usual[0]) s += std::string(": ") + row->usual;
   s += ")";
   if (more > 0) s += " and " + std::to_string(more) + " more entries of the array";
