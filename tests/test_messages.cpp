@@ -124,7 +124,7 @@ TEST_CASE("messages: verify on an eigen file says it is not a simulate file", "[
   CHECK(read_file(eig) == before);  // a refused file is left as it was
 }
 
-TEST_CASE("messages: hydro --count 1 takes equal bounds; the output line names the defaults it used",
+TEST_CASE("messages: hydro --count 1 takes equal bounds, and the output line names the defaults it used",
           "[messages][defaults]") {
   // Run in a fresh working directory without -o: the default output/hydro.h5 lands there (README: output
   // paths are relative to the working directory) and the output line says it was the default.
@@ -141,12 +141,13 @@ TEST_CASE("messages: hydro --count 1 takes equal bounds; the output line names t
   const monotower::Hdf5Reader f((cwd / "output/hydro.h5").string());
   CHECK(f.read("/omega") == std::vector<double>{1.0});
   // --count 1 is the frequency --omega-from; bounds in the wrong order are refused, naming the rule.
-  check_refused(run_in(cwd, "hydro_reversed", {"hydro", source("models/draugen.toml"), "--omega-from", "2",
-                                               "--omega-to", "1", "--count", "1"}),
+  check_refused(run_in(cwd, "hydro_reversed",
+                       {"hydro", source("models/draugen.toml"), "--omega-from", "2", "--omega-to", "1",
+                        "--count", "1"}),
                 {"--omega-from/--omega-to", "--count 1"});
 }
 
-TEST_CASE("messages: --help shows every default; README shows those options as optional",
+TEST_CASE("messages: --help shows every default, and README shows those options as optional",
           "[messages][defaults]") {
   struct Case {
     std::string command;
@@ -331,7 +332,7 @@ TEST_CASE("eigen: a sloshing mode is described by its wall elevation", "[message
   std::istringstream table(r.out);
   int sloshing = 0;
   for (std::string line; std::getline(table, line);) {
-    if (!has(line, " sloshing ")) continue;
+    if (!has(line, " sloshing ") || !has(line, "%")) continue;  // a row of the coupled table
     ++sloshing;
     CHECK(has(line, "wall elevation +1 m: tip "));
     CHECK(!has(line, "tip +1.000 m"));
