@@ -55,6 +55,10 @@ int run(const CampaignArgs& a) {
     throw InputError("campaign", "FILE", "(missing)",
                      "give a campaign file, e.g. scenarios/campaigns/draugen-uncertainty.toml");
   const campaign::Campaign c = campaign::load_campaign(a.file);
+  // The target's own values against their usual ranges, once before the samples (a sample's values are
+  // the study's choice; a failed sample's reason names those outside their range).
+  print_warnings(c.target == campaign::Target::Model ? load_model_text(c.target_text, c.target_path)
+                                                     : load_scenario(c.target_path).model);
   campaign::RunOptions o;
   o.threads = a.threads;
   o.output = a.output;
