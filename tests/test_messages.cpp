@@ -251,7 +251,7 @@ TEST_CASE("plausibility: a numerical failure names the inputs most likely respon
   CHECK(monotower::suspect_inputs(monotower::load_model(source("models/draugen.toml"))).empty());
 }
 
-TEST_CASE("progress: '\\r' only when stderr is a terminal", "[messages]") {
+TEST_CASE("progress: no carriage return unless stderr is a terminal", "[messages]") {
   const std::vector<std::string> sweep =
       with({"sweep", source("models/draugen.toml"), "--param", "soil.shear_modulus", "--from", "3e8", "--to",
             "5e8", "--count", "3", "-o", (dir() / "progress.csv").string()},

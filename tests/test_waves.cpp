@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
@@ -222,12 +225,14 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer fu
     return testing::steady_amplitude(t, y, w, start, a);
   };
   // rao on a copy of the model: cli_run writes MODEL.out / MODEL.err beside its input.
-  const std::vector<double> v = cli_run::draugen_rao_row(cli_run::work_dir("test_waves_files"), w).values;
-  REQUIRE(v.size() >= 10);
-  // CSV columns: tip 2-3, base shear 6-7, overturning moment 8-9 (Re, Im).
-  for (const auto& [dataset, column] : std::vector<std::pair<std::string, std::size_t>>{
-           {"/tip/displacement", 2}, {"/loads/base_shear", 6}, {"/loads/overturning_moment", 8}}) {
-    const std::complex<double> sim_h = fitted(dataset), rao_h(v[column], v[column + 1]);
+  const cli_run::CsvRow v = cli_run::draugen_rao_row(cli_run::work_dir("test_waves_files"), w);
+  // CSV columns by name, "<channel>_re_<unit>", "<channel>_im_<unit>" (README "rao").
+  for (const auto& [dataset, channel, unit] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"/tip/displacement", "tip", "m"},
+           {"/loads/base_shear", "base_shear", "N"},
+           {"/loads/overturning_moment", "overturning_moment", "Nm"}}) {
+    const std::complex<double> sim_h = fitted(dataset),
+                               rao_h(v[channel + "_re_" + unit], v[channel + "_im_" + unit]);
     INFO(dataset << ": fitted " << sim_h << " rao " << rao_h);
     CHECK(std::abs(std::abs(sim_h) / std::abs(rao_h) - 1) < 0.005);
     CHECK(std::abs(std::arg(sim_h / rao_h)) * 180 / kPi < 1.0);
