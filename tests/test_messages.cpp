@@ -242,6 +242,13 @@ TEST_CASE("plausibility: a numerical failure names the inputs most likely respon
     CHECK(r.code == 0);
     CHECK(has(r.err, "soil.shear_modulus = 500 N/m^2"));
   }
+  // Farthest from its range first: G = 500 Pa is 2000 times below 1e6 Pa, rho = 2.45 kg/m^3 200 times below
+  // 500 kg/m^3.
+  const monotower::Model two = monotower::load_model(
+      source("models/draugen.toml"), {{"tower.segment[1].density", "2.45"}, {"soil.shear_modulus", "500"}});
+  REQUIRE(two.implausible.size() == 2);
+  CHECK(has(two.implausible[0], "soil.shear_modulus"));
+  CHECK(has(monotower::suspect_inputs(two), "most likely responsible: soil.shear_modulus = 500 N/m^2"));
   // Nothing implausible: the keys changed from the model file are named instead.
   const monotower::Model m =
       monotower::load_model(source("models/draugen.toml"), {{"soil.shear_modulus", "3e8"}});

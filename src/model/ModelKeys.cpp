@@ -169,9 +169,16 @@ void check_plausible(const std::string& key, double value, std::vector<Implausib
   in.key = key;
   in.value = value;
   in.row = row;
-  if (row->low > 0 && value > 0)
-    in.factor = std::max(row->low / value, value / row->high);
-  else  // a sign or zero slip: farther than any factor of a positive value
+  // How far outside, as a factor beyond the nearer bound of the same sign; a sign or zero slip (no such
+  // bound) counts as farther than any factor.
+  const double lo = row->low, hi = row->high;
+  if (value > hi && hi > 0)
+    in.factor = value / hi;
+  else if (value < lo && lo > 0 && value > 0)
+    in.factor = lo / value;
+  else if (value < lo && lo < 0)
+    in.factor = value / lo;
+  else
     in.factor = 1e30;
   out.push_back(in);
 }

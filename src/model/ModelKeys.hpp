@@ -56,7 +56,7 @@ struct ImplausibleInput {
   std::string key;
   double value = 0;
   const ModelKey* row = nullptr;
-  double factor = 1;  // how far outside: max(low / value, value / high) for positive ranges
+  double factor = 1;  // how far outside: the factor beyond the nearer bound (1e30: a sign or zero slip)
   int more = 0;       // an entry of an array: how many later entries lie outside the range too
   /// "soil.shear_modulus = 500 N/m^2 (usual 1e+06..1e+10 N/m^2: soft clay to rock)"
   std::string text() const;
