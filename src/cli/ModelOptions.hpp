@@ -34,7 +34,8 @@ struct OmegaGrid {
     cmd->add_option("--omega-from", from, "first angular frequency, rad/s")
         ->capture_default_str()
         ->each([this](const std::string&) { from_given = true; });
-    cmd->add_option("--omega-to", to, "last angular frequency, rad/s (with --count 1: --omega-from alone is used)")
+    cmd->add_option("--omega-to", to,
+                    "last angular frequency, rad/s (with --count 1: --omega-from alone is used)")
         ->capture_default_str()
         ->each([this](const std::string&) { to_given = true; });
     cmd->add_option("--count", count, count_help)
