@@ -55,6 +55,10 @@ int run(const CampaignArgs& a) {
     throw InputError("campaign", "FILE", "(missing)",
                      "give a campaign file, e.g. scenarios/campaigns/draugen-uncertainty.toml");
   const campaign::Campaign c = campaign::load_campaign(a.file);
+  // The target's own values against their usual ranges, once before the samples (a sample's values are
+  // the study's choice; a failed sample's reason names those outside their range).
+  print_warnings(c.target == campaign::Target::Model ? load_model_text(c.target_text, c.target_path)
+                                                     : load_scenario(c.target_path).model);
   campaign::RunOptions o;
   o.threads = a.threads;
   o.output = a.output;
@@ -82,7 +86,9 @@ void register_campaign(CLI::App& app, std::vector<CommandRunner>& runners) {
   auto a = std::make_shared<CampaignArgs>();
   CLI::App* cmd = app.add_subcommand("campaign", "uncertainty / parameter study over many samples (HDF5)");
   cmd->add_option("file", a->file, "campaign file (TOML), e.g. scenarios/campaigns/draugen-uncertainty.toml");
-  cmd->add_option("-j,--jobs", a->threads, "worker threads per process")->check(CLI::Range(1, 256));
+  cmd->add_option("-j,--jobs", a->threads, "worker threads per process")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   cmd->add_option("-o,--output", a->output, "campaign HDF5 file (default output/<name>.h5)");
   cmd->add_flag("--csv", a->csv, "also write inputs and outputs as CSV beside the HDF5 file");
   cmd->add_option("--shard", a->shard,

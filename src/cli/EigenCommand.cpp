@@ -51,7 +51,7 @@ struct EigenArgs {
 
 int run_eigen(const EigenArgs& a) {
   std::vector<std::string> warnings;
-  Model model = load_model(a.model.path, a.model.overrides(), &warnings);
+  Model model = a.model.load(&warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   for (double z : a.heights)  // before any heavy work
     if (!(z >= 0.0 && z <= model.tower.length))
@@ -102,15 +102,20 @@ void register_eigen(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_option("-o,--output", args->output, "write mode shapes W(z) to this HDF5 file");
   cmd->add_option("--height", args->heights,
                   "section height z (m) for the per-mode shear and bending moment in -o (repeatable)");
-  cmd->add_option("--modes", args->modes, "number of structural modes reported (default 8)")
-      ->check(CLI::Range(1, 100));
+  cmd->add_option("--modes", args->modes, "number of structural modes reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   cmd->add_option("--max-error", args->max_error,
-                  "warn when a period's estimated relative discretisation error exceeds this (default 1e-3)")
-      ->check(CLI::PositiveNumber);
+                  "warn when a period's estimated relative discretisation error exceeds this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_flag("--strict", args->strict, "a period above --max-error is a failed check: exit 1");
   cmd->add_flag("--no-error-estimate", args->no_estimate,
                 "skip the richer discretisation behind the error estimates (about halves the cost)");
-  runners.push_back({cmd, [args] { return run_eigen(*args); }});
+  runners.push_back({cmd, [args] {
+                       return naming_suspects([&] { return run_eigen(*args); },
+                                              [&] { return args->model.suspects; });
+                     }});
 }
 
 }  // namespace monotower

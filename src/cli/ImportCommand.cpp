@@ -11,6 +11,7 @@
 
 #include "cli/Commands.hpp"
 #include "eigen/EigenAnalysis.hpp"
+#include "cli/ModelOptions.hpp"
 #include "model/ModelFile.hpp"
 #include "model/TowerImport.hpp"
 #include "output/TextFile.hpp"
@@ -42,7 +43,10 @@ void write_one(const ImportedTower& t, const ImportArgs& a, const std::string& o
                const std::string& sections_file, bool bmodes) {
   for (const auto& w : t.warnings) std::cerr << "warning: " << w << "\n";
   const std::string text = imported_model_toml(t, a.radius);
-  const Model model = load_model_text(text, output);  // the file written is a valid model (its own checks)
+  // The file written is a valid model (its own checks); a value outside its usual range (a deck in other
+  // units than SI) is named now, once.
+  const Model model = load_model_text(text, output);
+  print_warnings(model);
   if (!sections_file.empty()) {
     // The model refers to the CSV by its path relative to the model file's folder (how it is read back).
     namespace fs = std::filesystem;

@@ -24,12 +24,18 @@ toml::table parse_toml_text(const std::string& text, const std::string& label);
 void apply_override(toml::table& root, const std::string& key, const std::string& value,
                     const std::set<std::string>& schema, const std::string& label);
 
+/// The key of `schema` nearest to `key` by edit distance (entries ending in "[]" aside), "" when none lies
+/// within a few edits: the "did you mean ...?" of an unknown-key message.
+std::string nearest_key(const std::string& key, const std::set<std::string>& schema);
+
 /// Every key of `root` must be in `schema` (indices written as "[]").
 void check_known_keys(const toml::table& root, const std::set<std::string>& schema, const std::string& label);
 
 class TomlReader {
  public:
   TomlReader(const toml::table& root, std::string label) : root_(root), label_(std::move(label)) {}
+  /// The unit of a key, for the messages of number() ("must be a number (N/m^2)"); unset: "SI units".
+  void set_units(std::string (*unit_of)(const std::string& key)) { unit_of_ = unit_of; }
   bool has(const std::string& key) const;
   double number(const std::string& key, Rule rule) const;
   double number_or(const std::string& key, double fallback, Rule rule) const;
@@ -58,8 +64,10 @@ class TomlReader {
 
  private:
   const toml::node* find(const std::string& key) const;
+  std::string unit_text(const std::string& key) const;
   const toml::table& root_;
   std::string label_;
+  std::string (*unit_of_)(const std::string& key) = nullptr;
 };
 
 }  // namespace monotower
