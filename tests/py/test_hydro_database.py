@@ -51,7 +51,10 @@ def main():
         check(cold.returncode == 0 and warm.returncode == 0 and nocache.returncode == 0,
               "eigen cold / warm / --no-cache exit 0 (" + cold.stderr.strip()[-200:] + ")")
         entries = os.listdir(env["MONOTOWER_CACHE"])
-        check(len(entries) == 1 and entries[0].endswith(".h5"), "one cache entry named by its key: %s" % entries)
+        # two entries: the model's, and that of its richer discretisation behind the error estimates
+        # (eigen/DiscretisationError.hpp)
+        check(len(entries) == 2 and all(e.endswith(".h5") for e in entries),
+              "one cache entry per database, named by its key: %s" % entries)
         pc, pw, pn = periods(cold.stdout), periods(warm.stdout), periods(nocache.stdout)
         check(len(pc) > 4 and pc == pw, "warm cache prints the cold run's periods")
         rel = max(abs(a - b) / b for a, b in zip(pc, pn))
