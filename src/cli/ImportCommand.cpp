@@ -10,8 +10,8 @@
 #include <memory>
 
 #include "cli/Commands.hpp"
-#include "eigen/EigenAnalysis.hpp"
 #include "cli/ModelOptions.hpp"
+#include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
 #include "model/TowerImport.hpp"
 #include "output/TextFile.hpp"

@@ -12,6 +12,7 @@
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
 #include "core/ProgressLine.hpp"
+#include "eigen/DiscretisationError.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
 #include "model/ModelKeys.hpp"
@@ -32,6 +33,8 @@ struct SweepArgs {
   std::string output = "output/sweep.csv";
   int modes = 4;
   bool count_given = false, output_given = false;  // else the output line names the default
+  bool no_estimate = false;                        // --no-error-estimate
+  double max_error = 1e-3;                         // --max-error
 };
 
 // --param: a numeric key of the model file (ModelKeys.hpp), checked before any work; a typo names the
@@ -95,7 +98,13 @@ int run_sweep(const SweepArgs& a) {
     naming_suspects(
         [&] {
           EigenAnalysis an(model, opt, databases.for_model(model, opt.external, opt.internal));
-          reports.push_back(make_eigen_report(an, a.modes));
+          if (a.no_estimate) {
+            reports.push_back(make_eigen_report(an, a.modes));
+          } else {  // every period with its estimated error (eigen/DiscretisationError.hpp)
+            const Model rich = richer_discretisation(model);
+            const EigenAnalysis richer(rich, opt, databases.for_model(rich, opt.external, opt.internal));
+            reports.push_back(make_eigen_report(an, a.modes, &richer));
+          }
           return 0;
         },
         [&] { return suspect_inputs(model); });
@@ -105,6 +114,17 @@ int run_sweep(const SweepArgs& a) {
   }
   progress.finish();
   databases.store_all();
+  // The worst estimated error of the sweep, one line when it exceeds --max-error (eigen says which mode).
+  double worst = 0, worst_value = 0;
+  for (std::size_t i = 0; i < reports.size(); ++i)
+    for (const auto* e : {&reports[i].errors.structural, &reports[i].errors.coupled})
+      for (double v : *e)
+        if (v > worst) worst = v, worst_value = values[i];
+  if (worst > a.max_error)
+    std::cerr << fmt::format(
+        "warning: sweep {}: estimated discretisation error up to {:.1e} > {:.1e} (--max-error), at {} = {:.6g}: "
+        "run eigen there for the mode and what to raise\n",
+        a.param, worst, a.max_error, a.param, worst_value);
   // CSV: one row per value; T_k, T_sk, T_ck, T0, T_c0 columns, each header with its unit.
   const auto& r0 = reports.front();
   const std::size_t nt = r0.structural.size(), ns = r0.sloshing_periods.size(), nc = r0.coupled.size();
@@ -115,7 +135,14 @@ int run_sweep(const SweepArgs& a) {
     for (std::size_t k = 0; k < ns; ++k) csv << "," << column(fmt::format("Ts{}", k + 1), "s");
     for (std::size_t k = 0; k < nc; ++k)
       csv << "," << column(fmt::format("Tc{}", k + 1), "s") << ",Tc" << k + 1 << "_kind";
-    csv << "," << column("T0", "s") << "," << column("Tc0", "s") << "\n";
+    csv << "," << column("T0", "s") << "," << column("Tc0", "s");
+    const bool est = r0.errors.present;  // the estimated relative errors, in the order of the periods
+    if (est) {
+      for (std::size_t k = 0; k < nt; ++k) csv << "," << column(fmt::format("T{}_error", k + 1), "1");
+      for (std::size_t k = 0; k < nc; ++k) csv << "," << column(fmt::format("Tc{}_error", k + 1), "1");
+      csv << "," << column("Tc0_error", "1");
+    }
+    csv << "\n";
     for (std::size_t i = 0; i < reports.size(); ++i) {
       const auto& r = reports[i];
       csv << fmt::format("{:.10g}", values[i]);
@@ -123,7 +150,13 @@ int run_sweep(const SweepArgs& a) {
       for (std::size_t k = 0; k < ns; ++k) csv << fmt::format(",{:.10g}", r.sloshing_periods[k]);
       for (std::size_t k = 0; k < nc; ++k)
         csv << fmt::format(",{:.10g},{}", r.coupled[k].period, r.coupled[k].kind);
-      csv << fmt::format(",{:.10g},{:.10g}\n", r.heave_dry_period, r.heave_period);
+      csv << fmt::format(",{:.10g},{:.10g}", r.heave_dry_period, r.heave_period);
+      if (est) {
+        for (std::size_t k = 0; k < nt; ++k) csv << fmt::format(",{:.3g}", r.errors.structural[k]);
+        for (std::size_t k = 0; k < nc; ++k) csv << fmt::format(",{:.3g}", r.errors.coupled[k]);
+        csv << fmt::format(",{:.3g}", r.errors.heave);
+      }
+      csv << "\n";
     }
     write_text_atomically(a.output, csv.str(), "-o");
   }
@@ -168,6 +201,18 @@ int run_sweep(const SweepArgs& a) {
   for (const auto& r : reports) t0.push_back(r.heave_dry_period), tc0.push_back(r.heave_period);
   f.write("/heave_dry_period", t0, "s", "T0 of (40) per parameter value (CSV T0)");
   f.write("/heave_period", tc0, "s", "T_c0 of (40) per parameter value (CSV Tc0; NaN on rigid soil)");
+  if (r0.errors.present) {
+    const std::string against = " (relative, against a richer discretisation: " + r0.errors.richer + ")";
+    f.write("/structural_period_errors",
+            table([](const EigenReport& r, std::size_t k) { return r.errors.structural[k]; }, nt), "1",
+            "estimated discretisation error of /structural_periods" + against);
+    f.write("/coupled_period_errors",
+            table([](const EigenReport& r, std::size_t k) { return r.errors.coupled[k]; }, nc), "1",
+            "estimated discretisation error of /coupled_periods" + against);
+    std::vector<double> e0;
+    for (const auto& r : reports) e0.push_back(r.errors.heave);
+    f.write("/heave_period_error", e0, "1", "estimated discretisation error of /heave_period" + against);
+  }
   f.commit();
   std::string defaults;
   if (!a.count_given) defaults += fmt::format(", default --count {}", a.count);
@@ -198,6 +243,12 @@ void register_sweep(CLI::App& app, std::vector<CommandRunner>& runners) {
   cmd->add_option("--modes", args->modes, "structural and coupled modes per row")
       ->check(CLI::Range(1, 50))
       ->capture_default_str();
+  cmd->add_option("--max-error", args->max_error,
+                  "warn when a period's estimated relative discretisation error exceeds this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--no-error-estimate", args->no_estimate,
+                "skip the richer discretisation behind the error estimates (about halves the cost)");
   runners.push_back({cmd, [args] { return run_sweep(*args); }});
 }
 
