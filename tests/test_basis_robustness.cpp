@@ -12,6 +12,7 @@
 
 #include "model/ModelFile.hpp"
 #include "reference/HermiteBeam.hpp"
+#include "support/CliRun.hpp"
 #include "support/ClosedFormBeams.hpp"
 #include "support/Iea15Tower.hpp"
 #include "support/StructuralPeriods.hpp"
@@ -77,4 +78,45 @@ TEST_CASE("uniform cantilever with a tip mass: elements without element_max_leng
   const auto t = periods(beams::cantilever_toml("[discretisation]\nbasis = \"elements\"\n"), 5);
   for (int k = 0; k < 5; ++k) INFO("T" << k + 1 << " " << t[k] << " s, exact " << exact[k] << " s");
   CHECK(worst_relative(t, exact) < 1e-6);
+}
+
+TEST_CASE("eigen: a buckled tower is exit 3 naming the mode, never an inf period", "[basis][cli]") {
+  // The 100-m stepped rod (E I = 1.7e12 and 5.7e11 N m^2) under a 1e8-kg top body: M g = 9.8e8 N against
+  // the Euler load of a cantilever pi^2 E I / (4 L^2) = 4.2e8 N at the stiffer E I, so sigma^2 < 0 (before
+  // issue 18: "inf", exit 0).
+  const auto dir = cli_run::work_dir("test_basis_robustness");
+  const auto file = dir / "buckled.toml";
+  std::ofstream(file) << cli_run::replaced(
+      cli_run::replaced(beams::rod_toml(""), "gravity = 0.0", "gravity = 9.81"), "[top_body]\nmass = 0.0",
+      "[top_body]\nmass = 1e8");
+  const auto r = cli_run::run("eigen", file);
+  INFO(r.out << r.err);
+  CHECK(r.code == 3);
+  CHECK(r.err.find("sigma^2") != std::string::npos);
+  CHECK(r.err.find("buckles") != std::string::npos);
+  CHECK(r.out.find("inf") == std::string::npos);
+}
+
+TEST_CASE("eigen: gravity 0 on the IEA-15 table gives finite periods in Hz, --strict fails a coarse model",
+          "[basis][cli]") {
+  // The raw table (1-mm pairs) at gravity 0, as BModes runs it: finite periods, f in Hz, the merge named.
+  const auto dir = cli_run::work_dir("test_basis_robustness");
+  const auto raw = dir / "iea15-raw.toml";
+  std::ofstream(raw) << tower_toml(iea15_table(kLength), kLength, 0.0);
+  const auto r = cli_run::run("eigen", raw, {"--json"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("null") == std::string::npos);  // no non-finite period, error or frequency
+  CHECK(r.out.find("\"structural_frequencies\"") != std::string::npos);
+  CHECK(r.out.find("\"structural_period_errors\"") != std::string::npos);
+  CHECK(r.out.find("merged into one element end") != std::string::npos);
+  // One cubic element per station interval: the estimate exceeds 1e-3 on the higher modes; --strict is exit 1.
+  const auto coarse = dir / "iea15-coarse.toml";
+  std::ofstream(coarse) << tower_toml(iea15_table(kLength), kLength, 0.0,
+                                      "[discretisation]\nelement_degree = 3\nelement_max_length = 200.0\n");
+  const auto loose = cli_run::run("eigen", coarse);
+  CHECK(loose.code == 0);
+  CHECK(loose.err.find("estimated discretisation error") != std::string::npos);
+  CHECK(loose.err.find("element_max_length") != std::string::npos);
+  CHECK(cli_run::run("eigen", coarse, {"--strict"}).code == 1);
 }
