@@ -230,7 +230,12 @@ void AxisymmetricFem::build_mesh() {
   // wavelength at the highest frequency resolved
   const double Kd = opt_.max_omega * opt_.max_omega / g_ * d_;
   const double lambda = 2.0 * kPi * d_ / propagating_y(Kd);
-  const double hs = std::min(hmax, opt_.wavelength_fraction * lambda);
+  // the column's near field varies on the scale of its radius: elements near the surface (and across the
+  // fluid in x) no larger than 3/4 of the smallest R_e, nor than a fraction of the wavelength
+  double rmin = b_;
+  for (int k = 0; k <= 400; ++k) rmin = std::min(rmin, body_.radius(c_ + (d_ - c_) * k / 400.0));
+  const double hs = std::min({hmax, opt_.wavelength_fraction * lambda, 0.75 * rmin});
+  const double zone = std::min(lambda, 3.0 * rmin);  // depth of the surface zone of size hs
   const double h0 = opt_.corner_size > 0.0 ? opt_.corner_size : std::min(hs, d_ / 12.0);
   const bool roof = c_ > 0.0;
   // x: block C on [-1, 0] (logical; physical width b - R_e(z) <= wc), blocks A, B on [0, R - b]
@@ -245,9 +250,7 @@ void AxisymmetricFem::build_mesh() {
   ic_ = static_cast<int>(xc.size()) - 1;
   // z: surface zone of size hs for one wavelength, then growing; layers toward c (roof edge), d
   // (waterline), the seabed foot and the breakpoints of R_e
-  auto zsize = [&](double depth_below) {
-    return std::min(hmax, std::max(hs, 0.6 * (depth_below - lambda)));
-  };
+  auto zsize = [&](double depth_below) { return std::min(hmax, std::max(hs, 0.6 * (depth_below - zone))); };
   std::vector<double> special{0.0};
   if (roof) special.push_back(c_);
   for (double z : body_.breakpoints)
@@ -313,7 +316,8 @@ Eigen::SparseMatrix<double> AxisymmetricFem::volume_matrix(int m) const {
           for (int bz = 0; bz < n1; ++bz)
             for (int ax = 0; ax < n1; ++ax) {
               const int i = ax + n1 * bz;
-              const double ux = dL(ax, qx) * L(bz, qz), uz = L(ax, qx) * dL(bz, qz), u = L(ax, qx) * L(bz, qz);
+              const double ux = dL(ax, qx) * L(bz, qz), uz = L(ax, qx) * dL(bz, qz),
+                           u = L(ax, qx) * L(bz, qz);
               const double ur = ux / a;
               Dr(i, q) = sw * ur;
               Dz(i, q) = sw * (uz - bb * ur) / cz;
@@ -361,8 +365,8 @@ Eigen::MatrixXd AxisymmetricFem::body_data(int m, const std::vector<ModeShape>* 
       }
     }
   };
-  for (int ez = jc_; ez < nz; ++ez) edge_z(0, ez, 0.0, true);        // column wall, x = -1
-  for (int ez = 0; ez < jc_; ++ez) edge_z(ic_ * p, ez, b_, false);   // caisson wall r = b
+  for (int ez = jc_; ez < nz; ++ez) edge_z(0, ez, 0.0, true);       // column wall, x = -1
+  for (int ez = 0; ez < jc_; ++ez) edge_z(ic_ * p, ez, b_, false);  // caisson wall r = b
   if (c_ > 0.0)                                                     // roof z = c, block C
     for (int ex = 0; ex < ic_; ++ex) {
       const double x0 = xb_[ex], hx = xb_[ex + 1] - x0, width = b_ - body_.radius(c_);
@@ -426,7 +430,7 @@ RadiationCoefficients AxisymmetricFem::solve(int m, Surface surface, double omeg
       dm = {DepthMode::Kind::kConstant, 0.0, 1.0};
       kappa.push_back(-1.0 / R);  // R_0 = 1 / r
     } else {
-      const double y = surface == Surface::kWaves         ? evanescent_y(K * d_, j)
+      const double y = surface == Surface::kWaves      ? evanescent_y(K * d_, j)
                        : surface == Surface::kRigidLid ? j * kPi
                                                        : (j + 0.5) * kPi;
       const double k = y / d_;
@@ -457,9 +461,9 @@ RadiationCoefficients AxisymmetricFem::solve(int m, Surface surface, double omeg
     }
   }
   {  // -(R/d) sum_j kappa_j b_j b_j^T
-    const Eigen::MatrixXcd D = -(R / d_) * (Bm.cast<cd>() *
-                                            Eigen::Map<Eigen::VectorXcd>(kappa.data(), ndtn_).asDiagonal() *
-                                            Bm.transpose().cast<cd>());
+    const Eigen::MatrixXcd D =
+        -(R / d_) * (Bm.cast<cd>() * Eigen::Map<Eigen::VectorXcd>(kappa.data(), ndtn_).asDiagonal() *
+                     Bm.transpose().cast<cd>());
     for (int J1 = 0; J1 < nzn_; ++J1)
       for (int J2 = 0; J2 < nzn_; ++J2) {
         const int g1 = node(I, J1), g2 = node(I, J2);
@@ -513,8 +517,9 @@ RadiationCoefficients AxisymmetricFem::solve(int m, Surface surface, double omeg
     }
     for (int a = 0; a < nm; ++a)
       for (int b = 0; b < nm; ++b)
-        out.damping_far_field(a, b) = (m == 1 ? 2.0 : 4.0) * rho_ * omega * d_ *
-                                      std::real(out.far_field_amplitude(a) * std::conj(out.far_field_amplitude(b)));
+        out.damping_far_field(a, b) =
+            (m == 1 ? 2.0 : 4.0) * rho_ * omega * d_ *
+            std::real(out.far_field_amplitude(a) * std::conj(out.far_field_amplitude(b)));
   }
   return out;
 }
@@ -531,7 +536,8 @@ RadiationCoefficients AxisymmetricFem::high_frequency_limit(const std::vector<Mo
 }
 RadiationCoefficients AxisymmetricFem::heave(double omega) const {
   if (!(omega > 0.0)) throw std::invalid_argument("AxisymmetricFem: omega must be > 0");
-  return solve(0, std::isinf(omega) ? Surface::kZeroPotential : Surface::kWaves, omega, body_data(0, nullptr));
+  return solve(0, std::isinf(omega) ? Surface::kZeroPotential : Surface::kWaves, omega,
+               body_data(0, nullptr));
 }
 
 }  // namespace monotower::reference

@@ -42,8 +42,10 @@
 // layers (ratio `grading_ratio`, `grading_layers` of them) refine toward the 270-degree roof edge (b, c),
 // the column foot (R_e(c), c), the waterline (R_e(d), d) and the breakpoints, so the corner singularities
 // (phi_r ~ rho^{-1/3} at the roof edge) do not spoil the high-order convergence (hp-FEM). Element sizes are
-// held below `max_element` and, near the free surface, below `wavelength_fraction` of the wavelength
-// 2 pi / k of the highest frequency the mesh is built for. One real sparse volume matrix is assembled per
+// held below `max_element`, across the fluid (x) and in a surface zone (of depth min(wavelength, 3 R_min))
+// below `wavelength_fraction` of the wavelength 2 pi / k of the highest frequency the mesh is built for and
+// below 3/4 of the smallest column radius R_min (the scale of the column's near field); deeper, z-sizes
+// grow linearly with the depth. One real sparse volume matrix is assembled per
 // mesh; each frequency adds the free-surface and DtN terms and factorises (Eigen::SparseLU).
 // Its own convergence (p-refinement, more layers, the outer radius, the DtN truncation) is shown in
 // tests/test_fem_radiation.cpp and tools/fem_convergence.sh.
@@ -59,9 +61,9 @@ namespace monotower::reference {
 
 /// The wetted body: caisson radius b up to the roof c, column R_e(z) above it (see the banner).
 struct AxisymmetricBody {
-  double caisson_radius = 0.0;  ///< b (m); with roof_level = 0 any radius above every R_e(z)
-  double roof_level = 0.0;      ///< c (m), 0 <= c < d
-  double depth = 0.0;           ///< d (m)
+  double caisson_radius = 0.0;           ///< b (m); with roof_level = 0 any radius above every R_e(z)
+  double roof_level = 0.0;               ///< c (m), 0 <= c < d
+  double depth = 0.0;                    ///< d (m)
   std::function<double(double)> radius;  ///< R_e(z), c < z <= d
   std::function<double(double)> slope;   ///< R_e'(z)
   std::vector<double> breakpoints;       ///< z in (c, d) where R_e is not smooth
@@ -73,15 +75,15 @@ struct AxisymmetricBody {
 class AxisymmetricFem {
  public:
   struct Options {
-    int degree = 8;              ///< p, polynomial degree per direction
-    int grading_layers = 8;      ///< geometric layers toward each singular corner
-    double grading_ratio = 0.15; ///< size ratio of consecutive layers
-    double corner_size = 0.0;    ///< size of the element at a corner before grading (0: auto, ~ d / 12)
-    double max_element = 0.0;    ///< largest element (m; 0: auto, d / 10)
-    double max_omega = 3.0;      ///< the highest frequency the mesh resolves (rad/s)
+    int degree = 8;                    ///< p, polynomial degree per direction
+    int grading_layers = 8;            ///< geometric layers toward each singular corner
+    double grading_ratio = 0.15;       ///< size ratio of consecutive layers
+    double corner_size = 0.0;          ///< size of the element at a corner before grading (0: auto, ~ d / 12)
+    double max_element = 0.0;          ///< largest element (m; 0: auto, d / 10)
+    double max_omega = 3.0;            ///< the highest frequency the mesh resolves (rad/s)
     double wavelength_fraction = 0.4;  ///< element size near the surface / wavelength at max_omega
-    double outer_gap = 0.0;      ///< R - b (m; 0: auto, max(20 m, b / 2) capped at d)
-    int dtn_modes = 0;           ///< depth modes of the DtN map (0: auto, k_N (R - b) >= 36)
+    double outer_gap = 0.0;            ///< R - b (m; 0: auto, max(20 m, b / 2) capped at d)
+    int dtn_modes = 0;                 ///< depth modes of the DtN map (0: auto, k_N (R - b) >= 36)
   };
   AxisymmetricFem(AxisymmetricBody body, double rho, double g, Options options);
 
