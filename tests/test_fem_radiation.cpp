@@ -277,3 +277,57 @@ TEST_CASE("Matched heave solution against the FEM: stepped cylinder and Draugen"
     }
   }
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// The heavier convergence study behind the tolerances above (hidden from CTest; tools/fem_convergence.sh runs
+// it and README, "Independent reference for the external radiation", quotes its table): p-refinement of
+// the reference (layers = p) against p = 9, and the matched solution's q2 (q3) convergence against it. Asserts only the FEM's convergence.
+TEST_CASE("FEM reference: convergence study (tools/fem_convergence.sh)", "[.fem-study]") {
+  const Setup stepped(load_model_text(cylinder_toml(22.5, 52.1, 38.0, 250.0, 280.1), "stepped"));
+  const Setup draugen(load_model(MONOTOWER_SOURCE_DIR "/models/draugen.toml"));
+  for (const Setup* s : {&stepped, &draugen}) {
+    const bool is_draugen = s == &draugen;
+    const auto modes = s->modes(is_draugen ? s->basis->size() : 2);
+    for (double w : {0.2, 3.0, kInf}) {
+      auto run = [&](int p) {
+        const AxisymmetricFem fem(s->body(), kRho, kG, fem_options(w, p, p));
+        const auto r = std::isinf(w) ? fem.high_frequency_limit(modes) : fem.coefficients(w, modes);
+        return std::make_pair(r, fem.unknowns());
+      };
+      const auto best = run(9).first;
+      std::printf("%s omega = %g: A11 = %.9e kg (p = 9)\n", is_draugen ? "Draugen" : "stepped", w,
+                  best.added_mass(0, 0));
+      double last = kInf;
+      for (int p = 3; p <= 8; ++p) {
+        const auto r = run(p);
+        const double eA = scaled_error(r.first.added_mass, best.added_mass);
+        const double eB = std::isinf(w) ? 0.0 : scaled_error(r.first.damping, best.damping);
+        std::printf("  FEM p = %d (%6d unknowns): A %.2e  B %.2e\n", p, r.second, eA, eB);
+        // converging until the floor (~1e-8 stepped, ~1e-5 for the Draugen tower entries, which are 1e-4
+        // of A_11: round-off of the graded mesh)
+        if (p >= 4) CHECK(std::max(eA, eB) < std::max(last, 2e-5));
+        last = std::max(eA, eB);
+      }
+      CHECK(last < 2e-5);
+      for (int q2 : {20, 40, 80, 160}) {
+        const TrefftzExternal ext = s->external(q2);
+        const RadiationResult r = ext.radiation(w);
+        std::printf("  matched q2 = %3d: A %.2e  B %.2e (rigid block: A %.2e)\n", q2,
+                    scaled_error(r.added_mass, best.added_mass),
+                    std::isinf(w) ? 0.0 : scaled_error(r.damping, best.damping),
+                    scaled_error(head(r.added_mass, 2), head(best.added_mass, 2)));
+      }
+    }
+    for (double w : {0.2, kInf}) {
+      const double A = AxisymmetricFem(s->body(), kRho, kG, fem_options(w, 9, 9)).heave(w).added_mass(0, 0);
+      std::printf("%s heave omega = %g: A33 = %.9e kg (p = 9)\n", is_draugen ? "Draugen" : "stepped", w, A);
+      for (int q3 : {30, 60, 120}) {
+        HeaveOptions o = HeaveOptions::from_model(s->model);
+        o.method = "matched";
+        o.q3 = q3;
+        std::printf("  matched q3 = %3d: A33 %+.2e\n", q3,
+                    HeaveRadiation(*s->geometry, o).added_mass(w) / A - 1.0);
+      }
+    }
+  }
+}

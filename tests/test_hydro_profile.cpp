@@ -12,7 +12,7 @@
 // for a = 2 m, falling 4x per halving of a. The Trefftz curves (q2 = 40) against the exact wall potential:
 // worst 5.8e-3 of max |R_e W| over z < d - 2a (the truncated sum oscillates with period 2 pi / k_q2 = 5 m,
 // amplitude ~5e-4 at mid-depth, largest just below the waterline corner), 3e-10 for -psibar (only the
-// propagating term carries it). Tolerances: 1e-2 and 1e-6.
+// propagating term carries it). Tolerances: 6e-3 (README: "within 5.8e-3") and 1e-6.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,7 +34,7 @@ using monotower::kPi;
 namespace {
 constexpr double kRho = 1025.0;
 constexpr double a = 2.0, d = 100.0, L = 120.0, l2 = 10.0;
-constexpr double kTrefftzPointwiseTol = 1e-2;  // of max |R_e W|, z < d - 2a (see the head comment)
+constexpr double kTrefftzPointwiseTol = 6e-3;  // of max |R_e W|, z < d - 2a (see the head comment)
 constexpr double kTrefftzDampingTol = 1e-6;    // of max |psibar|
 constexpr double kStripSlenderTol = 2e-3;      // a = 0.5 m, d/4 < z < d/2, of max |R_e W|
 
@@ -176,34 +176,57 @@ TEST_CASE("hydro-profile: slender cylinder, Trefftz curves against the exact sol
 }
 
 TEST_CASE("hydro-profile: strip theory is the slender limit of the exact solution", "[hydro]") {
-  // The deviation of -psi from R_e W in the middle of the water column, d/4 < z < d/2, relative to
-  // max |R_e W| there, for a = 2, 1, 0.5 m: O(a^2) (O(a^2 log a) for xi_3, whose W'' jumps at l2), so each
-  // halving of the radius must cut it by more than 2.5 (4 in the limit; measured 4.0-4.1 for xi_1, xi_2,
-  // 3.1-3.2 for xi_3), and at a = 0.5 m it must be below 2e-3 (measured 1.3e-4, 1.8e-4, 1.2e-3).
+  // The command's strip curve ("strip -psi", R_e W of eq. (70)) against the exact -psi in the middle of the
+  // water column, d/4 < z < d/2, relative to max |R_e W| there, for a = 2, 1, 0.5 m: O(a^2) (O(a^2 log a) for
+  // xi_3, whose W'' jumps at l2), so each halving of the radius must cut it by more than 2.5 (4 in the
+  // limit; measured 4.0-4.1 for xi_1, xi_2, 3.1-3.2 for xi_3), and at a = 0.5 m it must be below 2e-3
+  // (measured 1.3e-4, 1.8e-4, 1.2e-3). The command's Trefftz curve must stay within the pointwise tolerance
+  // of the exact one at every radius (so the strip curve meets both in the limit, figures 4-5).
+  const auto dir = scratch();
   const auto shapes = basis_shapes();
   const double omega = 2 * kPi / 4.0;
-  std::vector<double> z;
-  for (double s = d / 4; s <= d / 2 + 1e-9; s += 0.5) z.push_back(s);
-  for (int f = 0; f < 3; ++f) {
-    double last = 0;
-    for (double radius : {2.0, 1.0, 0.5}) {
-      const monotower::reference::UniformCylinder exact(radius, d, kRho, 9.81);
+  double last[3] = {0, 0, 0};
+  for (double radius : {2.0, 1.0, 0.5}) {
+    const std::string model = (dir / "slender.toml").string(), csv = (dir / "slender.csv").string();
+    std::ofstream(model) << slender_cylinder_toml(radius);
+    REQUIRE(run("hydro-profile " + model + " --period 4 --points 200 -o " + csv) == 0);
+    const Csv c = read_csv(csv);
+    const int iz = c.column("z [m]");
+    std::vector<double> z;
+    std::vector<std::size_t> rows;
+    for (std::size_t i = 0; i < c.rows.size(); ++i) {
+      const double zi = c.rows[i][static_cast<std::size_t>(iz)];
+      if (zi >= d / 4 && zi <= d / 2) {
+        z.push_back(zi);
+        rows.push_back(i);
+      }
+    }
+    REQUIRE(z.size() > 40);
+    const monotower::reference::UniformCylinder exact(radius, d, kRho, 9.81);
+    for (int f = 0; f < 3; ++f) {
+      const std::string p = "xi" + std::to_string(f + 1);
+      const auto is = static_cast<std::size_t>(c.column(p + " strip -psi [m]"));
+      const auto it = static_cast<std::size_t>(c.column(p + " trefftz -psi [m]"));
       const auto phi = exact.wall_potential(omega, shapes[static_cast<std::size_t>(f)], z);
-      double dev = 0, top = 0;
-      for (std::size_t i = 0; i < z.size(); ++i) {
-        const double strip = radius * shapes[static_cast<std::size_t>(f)].w(z[i]);
-        dev = std::max(dev, std::abs(-phi[i].real() - strip));
-        top = std::max(top, std::abs(strip));
+      double dev = 0, dev_t = 0, top = 0;
+      for (std::size_t k = 0; k < z.size(); ++k) {
+        const auto& r = c.rows[rows[k]];
+        dev = std::max(dev, std::abs(-phi[k].real() - r[is]));
+        dev_t = std::max(dev_t, std::abs(-phi[k].real() - r[it]));
+        top = std::max(top, std::abs(r[is]));
       }
       dev /= top;
-      std::printf("strip vs exact, xi%d, a = %.1f m: max |-psi - R W| / max |R W| = %.2e on d/4 < z < d/2\n",
-                  f + 1, radius, dev);
-      INFO("xi" << f + 1 << ", a = " << radius << ": " << dev << " (previous radius " << last << ")");
-      if (last > 0) CHECK(dev < last / 2.5);
-      last = dev;
+      dev_t /= top;
+      std::printf("strip vs exact, %s, a = %.1f m: max |-psi - R W| / max |R W| = %.2e on d/4 < z < d/2\n",
+                  p.c_str(), radius, dev);
+      INFO(p << ", a = " << radius << ": " << dev << " (previous radius " << last[f] << ")");
+      if (last[f] > 0) CHECK(dev < last[f] / 2.5);
+      CHECK(dev_t < kTrefftzPointwiseTol);
+      last[f] = dev;
     }
-    CHECK(last < kStripSlenderTol);
   }
+  for (double l : last) CHECK(l < kStripSlenderTol);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("hydro-profile: Draugen runs, bad input exits 2 with a message", "[hydro]") {

@@ -1,11 +1,12 @@
 // Self-checks of the independent reference solvers for the external added mass and radiation damping
 // (tests/reference/UniformCylinder, SteppedCylinder; conventions in UniformCylinder.hpp). Each case names its
-// reference and tolerance. The hidden case "[samples]" prints the tables for the project's comparison cases:
-//   ./test_reference_hydro "[samples]"
+// reference and tolerance; the last case compares SteppedCylinder with the spectral-element reference
+// (tests/reference/AxisymmetricFem), which shares no method with it.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 
+#include "reference/AxisymmetricFem.hpp"
 #include "reference/SteppedCylinder.hpp"
 
 using namespace monotower::reference;
@@ -325,22 +326,47 @@ TEST_CASE("stepped cylinder: coefficients are bilinear in polynomial mode shapes
 }
 
 // ---------------------------------------------------------------------------------------------------------
-TEST_CASE("sample tables for the comparison cases", "[.samples]") {
-  auto print = [](const char* name, const RadiationCoefficients& r) {
-    std::printf("%-34s omega=%-6.3g A11=%.6e A12=%.6e A21=%.6e A22=%.6e B11=%.6e B12=%.6e B22=%.6e\n", name,
-                r.omega, r.added_mass(0, 0), r.added_mass(0, 1), r.added_mass(1, 0), r.added_mass(1, 1),
-                r.damping(0, 0), r.damping(0, 1), r.damping(1, 1));
+TEST_CASE("SteppedCylinder against the spectral-element reference for the comparison cases",
+          "[reference][hydro]") {
+  // Two references that share no method: eigenfunction matching (SteppedCylinder, default N_I = 150) and the
+  // spectral-element solution with a DtN closure (AxisymmetricFem, p = 5, its own error <= 5e-6,
+  // tests/test_fem_radiation.cpp). The three comparison cases at the band's ends and the two limits.
+  // Measured (relative to the diagonal scale): A <= 2.9e-5, B <= 1.4e-5, A(0) <= 3.5e-5 (the slender
+  // column a = 8.2 is the worst; 4e-6 and 7e-7 for the other two); A(inf) 5.7e-5, 9.5e-5, 5.9e-5: the
+  // series' N^-2 tail at the waterline (SteppedCylinder.hpp). Tolerances: A, B, A(0) 5e-5 (the header's
+  // "A, B to ~3e-5"), A(inf) 2e-4.
+  // (This replaces a hidden "[.samples]" case that printed the tables and asserted nothing.)
+  auto scaled = [](const Eigen::MatrixXd& x, const Eigen::MatrixXd& r) {
+    double e = 0.0;
+    for (int i = 0; i < r.rows(); ++i)
+      for (int j = 0; j < r.cols(); ++j)
+        e = std::max(e, std::abs(x(i, j) - r(i, j)) / std::sqrt(std::abs(r(i, i) * r(j, j))));
+    return e;
   };
-  const UniformCylinder uni(8.2, 250.0, kRho, kG);
-  const auto modes_u = SteppedCylinder::rigid_modes(280.1);
-  print("uniform a=8.2 d=250 (W=1, z/280.1)", uni.low_frequency_limit(modes_u));
-  for (double omega : kOmegas) print("uniform a=8.2 d=250 (W=1, z/280.1)", uni.coefficients(omega, modes_u));
-  print("uniform a=8.2 d=250 (W=1, z/280.1)", uni.high_frequency_limit(modes_u));
   for (const Case& c : {kDraugen, kDraugenSlender, kMonopile}) {
+    INFO(c.name);
     const SteppedCylinder st(c.a, c.b, c.c, c.d, kRho, kG);
     const auto modes = SteppedCylinder::rigid_modes(c.L);
-    print(c.name, st.low_frequency_limit(modes));
-    for (double omega : kOmegas) print(c.name, st.coefficients(omega, modes));
-    print(c.name, st.high_frequency_limit(modes));
+    const AxisymmetricBody body = AxisymmetricBody::stepped(c.a, c.b, c.c, c.d);
+    for (double omega : {kOmegas.front(), kOmegas.back()}) {
+      INFO("omega = " << omega);
+      AxisymmetricFem::Options o;
+      o.degree = 5;
+      o.grading_layers = 5;
+      o.grading_ratio = 0.25;
+      o.max_omega = std::max(omega, 0.5);
+      const RadiationCoefficients f = AxisymmetricFem(body, kRho, kG, o).coefficients(omega, modes);
+      const RadiationCoefficients r = st.coefficients(omega, modes);
+      CHECK(scaled(r.added_mass, f.added_mass) < 5e-5);
+      CHECK(scaled(r.damping, f.damping) < 5e-5);
+    }
+    AxisymmetricFem::Options o;
+    o.degree = 5;
+    o.grading_layers = 5;
+    o.grading_ratio = 0.25;
+    const AxisymmetricFem fem(body, kRho, kG, o);
+    CHECK(scaled(st.low_frequency_limit(modes).added_mass, fem.low_frequency_limit(modes).added_mass) < 5e-5);
+    CHECK(scaled(st.high_frequency_limit(modes).added_mass, fem.high_frequency_limit(modes).added_mass) <
+          2e-4);
   }
 }
