@@ -105,7 +105,7 @@ TEST_CASE("Hermite FE: the projected mass form reproduces a local added-mass den
     std::printf("strip level T%d: FE local density %.9f, FE projected form %.9f (%.1e), Ritz %.9f (%.1e)\n",
                 k + 1, a.periods[k], b.periods[k], rel(b.periods[k], a.periods[k]), ritz[k].period,
                 rel(ritz[k].period, b.periods[k]));
-    CHECK(rel(b.periods[k], a.periods[k]) < 1e-4);
+    CHECK(rel(b.periods[k], a.periods[k]) < 1e-7);  // README: the projection reproduces the density to 5e-8
     CHECK(rel(ritz[k].period, b.periods[k]) < 1e-4);
   }
 }

@@ -139,11 +139,8 @@ TEST_CASE("hydro database X: kept by the file, absent at the strip level", "[hyd
   Eigen::VectorXd grid(1);
   grid << 1.0;
   CHECK_THROWS_AS(strip->excitation(grid, true, "model.toml", "rao"), InputError);
-  try {
-    strip->excitation(grid, false, "model.toml", "rao");
-  } catch (const InputError& e) {
-    CHECK(std::string(e.what()).find("\"strip\"") != std::string::npos);
-  }
+  // the message names the level (CHECK_THROWS_WITH also fails when nothing throws)
+  CHECK_THROWS_WITH(strip->excitation(grid, false, "model.toml", "rao"), Catch::Contains("\"strip\""));
 }
 
 TEST_CASE("hydro database X: interpolation error on 40 frequencies (README)", "[.measure]") {

@@ -55,7 +55,10 @@ TEST_CASE("Draugen, mean input parameters: structural, coupled and heave periods
   // (0.3 % from eigenfunction matching on the stepped caisson, test_external_trefftz) and gives 0.3456:
   // 0.036 above the paper. The paper's own method, the single-domain sum (35a) at q3 = 30, gives 0.296
   // and is held to the issue's 0.03 in test_external_trefftz ("Heave: Draugen added mass ratio ..."); README,
-  // "Decisions", explains the choice.
+  // "Decisions", explains the choice. Independent reason for the bound: the spectral-element reference
+  // (test_fem_radiation, shares no method with the Trefftz solvers) puts the converged A33 of this Draugen
+  // 0.28 % below the matched value, i.e. A33/M = 0.3446: the converged physics sits 0.035 above the paper's
+  // 0.31, so 0.045 is that offset plus 0.01.
   const HeavePeriod h = heave_eigen(an);
   INFO("T_c0 " << h.period << " A33/M " << h.added_mass_ratio);
   CHECK(std::abs(h.added_mass_ratio - 0.31) < 0.045);
@@ -102,7 +105,7 @@ TEST_CASE("Draugen: the caisson moves as a rigid body, its Young's modulus barel
   const auto lo = coupled("2e10"), hi = coupled("7e10");
   for (int k = 0; k < 6; ++k) {
     INFO("T_c" << k + 1 << ": " << lo[k].period << " vs " << hi[k].period);
-    CHECK(rel(lo[k].period, hi[k].period) < 0.01);
+    CHECK(rel(lo[k].period, hi[k].period) < 2e-3);
   }
 }
 

@@ -180,9 +180,10 @@ TEST_CASE("CVODE BDF, Adams and IDA agree on a 100-s Draugen free decay", "[drau
   CHECK(ai < 1e-6);
 }
 
-// Modal truncation: the tip response of the default cut-off (0.05 s) against a coarser one (0.2 s)
+// Modal truncation: the tip response of a fine cut-off (0.05 s) against the default one (0.2 s, Scenario.hpp)
 // over 100 s of the frozen free decay. The dropped modes (periods 0.05-0.2 s) take part through the
-// static deflection only, where their share goes as (T_i / T_1)^2 < 1e-2; bound 1e-2.
+// static deflection only, where their share goes as (T_i / T_1)^2 < 1e-2; README quotes 5.1e-4 over 100 s,
+// held to 6e-4.
 TEST_CASE("two mode cut-offs give the same tip response", "[draugen][cutoff]") {
   std::vector<double> tip[2];
   int modes[2];
@@ -202,7 +203,7 @@ TEST_CASE("two mode cut-offs give the same tip response", "[draugen][cutoff]") {
       "%.3g\n",
       modes[0], modes[1], d);
   CHECK(modes[1] < modes[0]);
-  CHECK(d < 1e-2);
+  CHECK(d < 6e-4);
 }
 
 // Direct convolution (the reference) and the state-space realisation agree within 1 % on the tip over

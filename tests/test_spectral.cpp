@@ -30,7 +30,11 @@ constexpr double kRawPeakBins = 0.5;             // FFT peak before refinement: 
 constexpr double kRefinedPeakBins = 0.1;         // after Gaussian refinement: a tenth of a bin
 constexpr double kPencilFreqRelTol = 1e-6;       // matrix pencil, noise-free
 constexpr double kPencilFreqRelTolNoisy = 1e-4;  // matrix pencil, 40 dB SNR
-constexpr double kDampingRelTol = 0.02;          // damping ratios, noise-free (pencil and log decrement)
+// damping ratios, noise-free: the pencil recovers them to round-off (measured <= 4.3e-12 over the cases
+// below) and the log decrement of a clean decay exactly (2e-16); the issue (25) found 2 % here.
+constexpr double kDampingRelTol = 1e-9;
+constexpr double kLogDecrementRelTol = 1e-12;
+constexpr double kLogDecrementRippleTol = 5e-3;  // with a weak faster mode: its ripple (measured 3.2e-3)
 constexpr double kAmplitudeRelTol = 0.01;        // amplitude of a pure sinusoid from the spectrum
 
 struct Mode {
@@ -177,7 +181,7 @@ TEST_CASE("amplitude_spectrum: a close pair 2 % apart needs a record >= 4 / delt
 
 // Reference: the exact modes of kDamped. A 15-s record: 5 periods of the 0.35-Hz mode (an FFT of
 // it has 0.067-Hz bins). Noise-free, the pencil is exact to rounding.
-// Tolerance: frequency 1e-6 relative, damping 2 %, amplitude 1e-4 and phase 1e-4 rad (measured ~1e-10).
+// Tolerance: frequency 1e-6 relative, damping 1e-9, amplitude 1e-4 and phase 1e-4 rad (measured ~1e-10).
 TEST_CASE("matrix_pencil: noise-free separated modes from a short record", "[spectral][pencil]") {
   const std::vector<ModalEstimate> modes = matrix_pencil(record(kDamped, 15.0), kDt);
   REQUIRE(modes.size() == kDamped.size());
@@ -195,7 +199,7 @@ TEST_CASE("matrix_pencil: noise-free separated modes from a short record", "[spe
 }
 
 // Reference: the exact modes of kClosePair. A 60-s record: delta f x record = 0.6 bins, which no
-// spectrum separates; the pencil has no such limit. Tolerance: frequency 1e-6 relative, damping 2 %.
+// spectrum separates; the pencil has no such limit. Tolerance: frequency 1e-6 relative, damping 1e-9.
 // Also the order given explicitly (4 = two conjugate pairs).
 TEST_CASE("matrix_pencil: noise-free close pair below the FFT resolution", "[spectral][pencil]") {
   const std::vector<double> x = record(kClosePair, 60.0);
@@ -283,7 +287,7 @@ TEST_CASE("spectral: a sum of decaying modes with a close pair among them", "[sp
 // Reference: the exact modes of kDamped. A 1200-s record at 20 Hz (24000 samples): with
 // max_frequency = 2 Hz the pencil decimates by 2 (decimated Nyquist 5 Hz >= 2 x 2 Hz) and keeps the
 // first 4000 decimated samples (400 s); with 0.8 Hz by 6 (the 1.7-Hz mode, attenuated and aliased,
-// is fitted but not reported). Tolerance: frequency 1e-6 relative, damping 2 %; run time < 1 s
+// is fitted but not reported). Tolerance: frequency 1e-6 relative, damping 1e-9; run time < 1 s
 // (measured ~0.1 s).
 TEST_CASE("matrix_pencil: a 1200-s record at 20 Hz is decimated and fast", "[spectral][pencil]") {
   const std::vector<double> x = record(kDamped, 1200.0);
@@ -322,16 +326,17 @@ TEST_CASE("matrix_pencil: a 1200-s record at 20 Hz is decimated and fast", "[spe
 
 // Reference: delta = 2 pi zeta / sqrt(1 - zeta^2) exactly for x = a exp(-zeta omega t) cos(omega_d t).
 // One mode, 0.4 Hz, zeta = 2 %, 100 s (40 cycles; the fit stops at 5 % of the first amplitude).
-// Tolerance: 2 % on zeta; with a static offset (cancelled by the max-min cycle amplitudes) and with a
-// weak faster mode (its ripple is skipped) the same.
+// Tolerance: 1e-12 on zeta (measured 2e-16: the peaks of a clean decay give delta exactly), also with a
+// static offset (cancelled by the max-min cycle amplitudes); with a weak faster mode (its ripple is skipped,
+// what it leaves in the peaks is measured 3.2e-3) 5e-3.
 TEST_CASE("log_decrement: damping of a single decaying sinusoid", "[spectral][logdec]") {
   const Mode m{0.4, 0.02, 1.0, 0.5};
   SECTION("plain") {
     const LogDecrementResult r = log_decrement(record({m}, 100.0), kDt);
     CAPTURE(r.damping_ratio, r.log_decrement, r.frequency, r.cycles);
-    CHECK(rel(r.damping_ratio, m.damping) <= kDampingRelTol);
+    CHECK(rel(r.damping_ratio, m.damping) <= kLogDecrementRelTol);
     CHECK(rel(r.log_decrement, 2.0 * kPi * m.damping / std::sqrt(1.0 - m.damping * m.damping)) <=
-          kDampingRelTol);
+          kLogDecrementRelTol);
     CHECK(rel(r.frequency, m.frequency) <= 1e-3);
     CHECK(r.cycles >= 10);
     CHECK(log_decrement_damping(record({m}, 100.0), kDt) == r.damping_ratio);
@@ -339,7 +344,7 @@ TEST_CASE("log_decrement: damping of a single decaying sinusoid", "[spectral][lo
   SECTION("with a static offset") {
     const double zeta = log_decrement_damping(record({m}, 100.0, 0.0, 7u, 5.0), kDt);
     CAPTURE(zeta);
-    CHECK(rel(zeta, m.damping) <= kDampingRelTol);
+    CHECK(rel(zeta, m.damping) <= kLogDecrementRelTol);
   }
   SECTION("with 40 dB noise (a regression guard, tolerance 5 %)") {
     // The floor at 5 % of the first cycle keeps the noise-dominated tail out; the bias left is the
@@ -353,7 +358,7 @@ TEST_CASE("log_decrement: damping of a single decaying sinusoid", "[spectral][lo
   SECTION("with a weak faster mode") {
     const double zeta = log_decrement_damping(record({m, {2.3, 0.01, 0.05, 0.0}}, 100.0), kDt);
     CAPTURE(zeta);
-    CHECK(rel(zeta, m.damping) <= kDampingRelTol);
+    CHECK(rel(zeta, m.damping) <= kLogDecrementRippleTol);
   }
 }
 

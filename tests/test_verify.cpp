@@ -332,10 +332,11 @@ TEST_CASE("verify: exit 1 when nothing is excited, 2 on bad input", "[verify][si
 // within 0.5 % (the time-domain system with Cummins' kernel has A(omega) and B(omega) at every frequency;
 // light damping shifts the undamped period by O(zeta^2)). Damping: the modal estimate from B(omega) at
 // the eigenfrequency, zeta_k = c_k / (2 omega_k m_k) with c_k = b^T B(omega_k) b and, by (58),
-// m_k = x^T [M_A 0; 0 E_A] x / omega_k^2, x = (b, beta) the coupled mode; issue 5: within 10 % for the
+// m_k = x^T [M_A 0; 0 E_A] x / omega_k^2, x = (b, beta) the coupled mode; README ("Spectral check"): the
+// pencil agrees within 0.10 % (T_c1) and 0.19 % (T_c2), held here to 0.25 % (issue 5 asked 10 %) for the
 // modes with zeta > 1e-3. Draugen free decay as shipped (direct convolution, cvode-bdf, rtol 1e-8), the
 // coupled modes above 0.5 s retained (for speed: 3 s instead of 13 s; T_c1, T_c2 move by < 1e-6).
-TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping within 10 % of B(omega)",
+TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping within 0.25 % of B(omega)",
           "[verify][simulate][radiation]") {
   const std::string file = workspace().file("draugen_convolution.h5");
   const RunResult r =
@@ -364,7 +365,7 @@ TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping w
     CHECK(s.bins <= 0.25);
     if (zeta_fd > 1e-3) {
       ++damped;
-      CHECK(rel(s.zeta, zeta_fd) <= 0.10);
+      CHECK(rel(s.zeta, zeta_fd) <= 2.5e-3);
     }
   }
   CHECK(damped == 2);  // both modes of the mixed pair radiate (zeta ~ 2e-3)

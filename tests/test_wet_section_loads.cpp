@@ -62,12 +62,9 @@ TEST_CASE("Wet section loads: at the base they equal the soil reactions", "[load
         INFO(file << ", omega = " << omega(k) << ", heights " << heights.size() << ": V "
                   << r.section_shear(k, 0) << " soil " << r.base_shear(k) << ", M " << r.section_moment(k, 0)
                   << " soil " << r.overturning_moment(k));
-        CHECK(rel(r.section_shear(k, 0), r.base_shear(k)) < 1e-6);
-        CHECK(rel(r.section_moment(k, 0), r.overturning_moment(k)) < 1e-6);
-        if (heights.size() == 1) {  // the very rows of the equations of motion
-          CHECK(rel(r.section_shear(k, 0), r.base_shear(k)) < 1e-11);
-          CHECK(rel(r.section_moment(k, 0), r.overturning_moment(k)) < 1e-11);
-        }
+        // README (section loads table): 1e-11, with and without the further heights in the solve
+        CHECK(rel(r.section_shear(k, 0), r.base_shear(k)) < 1e-11);
+        CHECK(rel(r.section_moment(k, 0), r.overturning_moment(k)) < 1e-11);
       }
     }
   }
