@@ -6,7 +6,11 @@
 //      of the answer's last printed digit) (README prints 4-7 significant figures; 1e-6 is the issue's
 //      tolerance where the printed digits allow it),
 //   3. checks that README.md contains the snippet verbatim and that the snippet holds the value,
-// so that README cannot drift from the code. The answers were taken from README, not from the code.
+// so that README cannot drift from the code. These are REGRESSION checks of the printed figures (issue 25):
+// the answers are README's monotower columns, which the program printed; they catch README and the code
+// drifting apart, not a wrong result. The second case compares the answers that have an independent
+// source with that source directly (closed forms; the other figures' sources are the tests named in
+// README next to them).
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -125,7 +129,8 @@ cli_run::Run run_in(const fs::path& stem, const std::string& command, const fs::
 
 }  // namespace
 
-TEST_CASE("answer files: the figures README publishes are what the code computes", "[answers]") {
+TEST_CASE("answer files (regression): the figures README publishes are what the code computes today",
+          "[answers]") {
   const fs::path root = MONOTOWER_SOURCE_DIR;
   const std::string readme = cli_run::read_file(root / "README.md");
   std::vector<fs::path> files;
@@ -159,4 +164,34 @@ TEST_CASE("answer files: the figures README publishes are what the code computes
       }
     }
   }
+}
+
+TEST_CASE("answer files: the sloshing periods against the closed form of an upright cylinder", "[answers]") {
+  // Independent source: the natural sloshing frequencies of an upright circular cylinder of radius r0 filled
+  // to depth h, sigma_n^2 = g (j_n / r0) tanh(j_n h / r0) with j_n the zeros of J_1' (Abramson 1966; Faltinsen
+  // & Timokha 2009, ch. 5), computed here, not by the code. Draugen: r0 = 7.5 m, h = 250 - 7 = 243 m;
+  // monopile: r0 = 4.19 m, h = 45 - 1 = 44 m (models/*.toml), g = 9.81. Each answer must equal the closed
+  // form to half a unit of its last printed digit.
+  const double j1p[5] = {1.8411837813406593, 5.3314427735250325, 8.5363163663462770, 11.706004902592064,
+                         14.863588633909033};
+  struct Tank {
+    std::string file;
+    double r0, h;
+  };
+  const fs::path root = MONOTOWER_SOURCE_DIR;
+  int compared = 0;
+  for (const Tank& t : {Tank{"draugen-eigen.txt", 7.5, 243.0}, Tank{"monopile-eigen.txt", 4.19, 44.0}}) {
+    const AnswerFile af = read_answers(root / "tests" / "answers" / t.file);
+    for (const Answer& a : af.answers) {
+      if (a.key.rfind("sloshing_periods[", 0) != 0) continue;
+      const int n = std::stoi(a.key.substr(17));
+      REQUIRE(n < 5);
+      const double k = j1p[n] / t.r0,
+                   period = 2.0 * 3.14159265358979323846 / std::sqrt(9.81 * k * std::tanh(k * t.h));
+      INFO(t.file << ": " << a.key << " = " << a.value << ", closed form " << period);
+      CHECK(std::abs(period - std::stod(a.value)) <= half_unit(a.value));
+      ++compared;
+    }
+  }
+  CHECK(compared == 6);
 }
