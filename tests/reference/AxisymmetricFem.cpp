@@ -474,8 +474,8 @@ RadiationCoefficients AxisymmetricFem::solve(int m, Surface surface, double omeg
   S.setFromTriplets(trip.begin(), trip.end());
   S += volume_[m]->cast<cd>();
   Eigen::MatrixXcd rhs = -F.cast<cd>();
+  std::vector<char> fixed(static_cast<std::size_t>(unknowns_), 0);
   if (surface == Surface::kZeroPotential) {  // phi = 0 on z = d: rows and columns replaced by identity
-    std::vector<char> fixed(static_cast<std::size_t>(unknowns_), 0);
     for (int Ix = 0; Ix < nxn_; ++Ix)
       if (node(Ix, nzn_ - 1) >= 0) fixed[static_cast<std::size_t>(node(Ix, nzn_ - 1))] = 1;
     S.prune([&](int r, int c, const cd&) { return !fixed[r] && !fixed[c]; });
@@ -495,9 +495,9 @@ RadiationCoefficients AxisymmetricFem::solve(int m, Surface surface, double omeg
   lu.factorize(S);
   if (lu.info() != Eigen::Success) throw std::runtime_error("AxisymmetricFem: the sparse LU failed");
   const Eigen::MatrixXcd u = lu.solve(rhs);
-  Eigen::MatrixXcd Fz = F.cast<cd>();
+  Eigen::MatrixXcd Fz = F.cast<cd>();  // the data of nodes held at phi = 0 do no work
   for (int i = 0; i < unknowns_; ++i)
-    if (rhs.row(i).isZero() && surface == Surface::kZeroPotential) Fz.row(i).setZero();
+    if (fixed[static_cast<std::size_t>(i)]) Fz.row(i).setZero();
   const Eigen::MatrixXcd Imn = Fz.transpose() * u;  // I(m, n) = F_m^T u_n
   const double cm = m == 1 ? kPi : 2.0 * kPi;
   RadiationCoefficients out;
