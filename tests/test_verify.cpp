@@ -13,9 +13,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -369,4 +372,39 @@ TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping w
     }
   }
   CHECK(damped == 2);  // both modes of the mixed pair radiate (zeta ~ 2e-3)
+}
+
+// End-to-end damping at the estimator's floor (issue 25, item 5). A state-space run integrates the linear
+// ODE x' = A x + B u, which the file stores (/statespace/A): its poles are known exactly (eigenvalues of A,
+// computed here with Eigen, not by the program). The free decay is a sum of damped modes of that system, so
+// the pencil's zeta and undamped period 2 pi / |s| of T_c1, T_c2 must match the nearest poles up to what the
+// estimator reaches on a clean record of this length (the floor: the integrator's rtol 1e-8 and the 0.05-s
+// sampling of a 1200-s record; noise-free synthetic records reach 4e-12, test_spectral). The remaining gap
+// to the frequency-domain estimate from B(omega_k) (the previous case) is that estimate's own first-order
+// error (the damping matrix is not proportional and B varies across the resonance), not the estimator's.
+TEST_CASE("verify: identified damping of a state-space run against the exact poles of its system",
+          "[verify][simulate][radiation]") {
+  const std::string file = workspace().file("draugen_statespace.h5");
+  const RunResult r =
+      run("simulate scenarios/draugen-free-decay.toml --set simulation.radiation=state-space"
+          " --set simulation.mode_cutoff_period=0.5 -o " +
+          file + " --verify");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  const Eigen::MatrixXd A = Hdf5Reader(file).read_matrix("/statespace/A");
+  const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  for (int k = 1; k <= 2; ++k) {
+    const StoredMode s = stored(file, "Tc" + std::to_string(k));
+    std::complex<double> best = 0.0;
+    for (int i = 0; i < poles.size(); ++i)
+      if (poles(i).imag() > 0.0 && std::abs(2.0 * kPi / std::abs(poles(i)) - s.pencil) <
+                                       std::abs(2.0 * kPi / std::abs(best) - s.pencil))
+        best = poles(i);
+    const double zeta = -best.real() / std::abs(best), period = 2.0 * kPi / std::abs(best);
+    CAPTURE(k, s.pencil, period, s.zeta, zeta);
+    std::printf("state-space Tc%d: pencil T %.9f zeta %.9e; pole T %.9f zeta %.9e; rel %.2e %.2e\n", k,
+                s.pencil, s.zeta, period, zeta, rel(s.pencil, period), rel(s.zeta, zeta));
+    CHECK(rel(s.pencil, period) < 1e-6);
+    CHECK(rel(s.zeta, zeta) < 1e-4);
+  }
 }
