@@ -22,6 +22,7 @@
 #include "reference/SteppedCylinder.hpp"
 #include "reference/UniformCylinder.hpp"
 #include "support/CylinderModel.hpp"
+#include "support/ModelSetup.hpp"
 
 using namespace monotower;
 using reference::AxisymmetricBody;
@@ -54,15 +55,8 @@ double scaled_error(const Eigen::MatrixXd& x, const Eigen::MatrixXd& r) {
   return e;
 }
 
-struct Setup {
-  Model model;
-  std::unique_ptr<TowerGeometry> geometry;
-  std::unique_ptr<BeamBasis> basis;
-  explicit Setup(Model m) : model(std::move(m)) {
-    geometry = std::make_unique<TowerGeometry>(model);
-    basis = std::make_unique<BeamBasis>(model);
-  }
-  Setup(const Setup&) = delete;
+struct Setup : test_models::ModelSetup {
+  using ModelSetup::ModelSetup;
   /// The wetted body as the reference sees it: R_e(z) above the roof with its breakpoints (the geometry is
   /// the input both solvers share; the reference takes it as a function).
   AxisymmetricBody body() const {

@@ -18,7 +18,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -382,6 +381,8 @@ TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping w
 // sampling of a 1200-s record; noise-free synthetic records reach 4e-12, test_spectral). The remaining gap
 // to the frequency-domain estimate from B(omega_k) (the previous case) is that estimate's own first-order
 // error (the damping matrix is not proportional and B varies across the resonance), not the estimator's.
+// Measured (modes above 0.5 s): T_c1 period 4.0e-10, zeta 2.8e-7 (2.082026e-3); T_c2 5.2e-10, 1.9e-7
+// (1.695715e-3). Tolerances: period 1e-8, zeta 1e-6 (the issue's estimator 2 % and end to end 10 %).
 TEST_CASE("verify: identified damping of a state-space run against the exact poles of its system",
           "[verify][simulate][radiation]") {
   const std::string file = workspace().file("draugen_statespace.h5");
@@ -402,9 +403,7 @@ TEST_CASE("verify: identified damping of a state-space run against the exact pol
         best = poles(i);
     const double zeta = -best.real() / std::abs(best), period = 2.0 * kPi / std::abs(best);
     CAPTURE(k, s.pencil, period, s.zeta, zeta);
-    std::printf("state-space Tc%d: pencil T %.9f zeta %.9e; pole T %.9f zeta %.9e; rel %.2e %.2e\n", k,
-                s.pencil, s.zeta, period, zeta, rel(s.pencil, period), rel(s.zeta, zeta));
-    CHECK(rel(s.pencil, period) < 1e-6);
-    CHECK(rel(s.zeta, zeta) < 1e-4);
+    CHECK(rel(s.pencil, period) < 1e-8);
+    CHECK(rel(s.zeta, zeta) < 1e-6);
   }
 }
