@@ -473,15 +473,16 @@ TEST_CASE("Heave, matched method: stepped cylinder and Draugen", "[trefftz][hydr
   // (q3 = 30), +0.05 % (40), +0.01 % (60). Draugen (models/draugen.toml): A33/M = 0.3456 (q3 = 30), 0.3448
   // (80), nearly T-independent (0.34564 at T = 0.1 s, 0.34562 at 0.6 s); T0 = 0.4067 s, T_c0 = 0.4718 s. So
   // the converged heave added mass of our Draugen reading is 11 % above the paper's 0.31 and T_c0 is 9.7 %
-  // above 0.43 s (the single-domain q3 = 30 value 0.296 is the one that sits near the paper). Tolerances: 0.5
-  // % (README "0.3 %": 3.5e-3) at q3 = 30, 3e-4 at q3 = 60; Draugen q3 = 30 vs 80 within 0.5 %, T-variation below 0.1 % on 0.1..0.6 s.
+  // above 0.43 s (the single-domain q3 = 30 value 0.296 is the one that sits near the paper). Tolerances:
+  // 3.5e-3 at q3 = 30 (README: 0.3 %; 3.03e-3 against the spectral-element reference, test_fem_radiation),
+  // 3e-4 at q3 = 60; Draugen q3 = 30 vs 80 within 0.5 %, T-variation below 0.1 % on 0.1..0.6 s.
   const double a = 22.5, b = 52.1, c = 38.0, d = 250.0;
   const double ref400 = heave_matching_infinity(a, b, c, d, 400);
   const Setup st(cylinder_toml(a, b, c, d, 280.1));
   HeaveOptions o;
   o.method = "matched";
   o.q3 = 30;
-  CHECK(std::abs(HeaveRadiation(*st.geometry, o).added_mass(kInf) / ref400 - 1.0) < 3.5e-3);  // README 0.3 %
+  CHECK(std::abs(HeaveRadiation(*st.geometry, o).added_mass(kInf) / ref400 - 1.0) < 3.5e-3);
   o.q3 = 60;
   CHECK(std::abs(HeaveRadiation(*st.geometry, o).added_mass(kInf) / ref400 - 1.0) < 3e-4);
 
