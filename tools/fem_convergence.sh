@@ -7,4 +7,4 @@
 # the matched solution is printed, not asserted (test_fem_radiation holds it). ~10 minutes on an idle core.
 # Usage: sh tools/fem_convergence.sh [build-dir]
 build=${1:-build}
-exec nice -n 10 "$build/tests/test_fem_radiation" "[.fem-study]" --success=false
+exec nice -n 10 "$build/tests/test_fem_radiation" "[.fem-study]"
