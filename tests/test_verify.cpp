@@ -13,9 +13,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -421,10 +423,11 @@ TEST_CASE("verify: exit 1 when nothing is excited, 2 on bad input", "[verify][si
 // within 0.5 % (the time-domain system with Cummins' kernel has A(omega) and B(omega) at every frequency;
 // light damping shifts the undamped period by O(zeta^2)). Damping: the modal estimate from B(omega) at
 // the eigenfrequency, zeta_k = c_k / (2 omega_k m_k) with c_k = b^T B(omega_k) b and, by (58),
-// m_k = x^T [M_A 0; 0 E_A] x / omega_k^2, x = (b, beta) the coupled mode; issue 5: within 10 % for the
+// m_k = x^T [M_A 0; 0 E_A] x / omega_k^2, x = (b, beta) the coupled mode; README ("Spectral check"): the
+// pencil agrees within 0.10 % (T_c1) and 0.19 % (T_c2), held here to 0.25 % (issue 5 asked 10 %) for the
 // modes with zeta > 1e-3. Draugen free decay as shipped (direct convolution, cvode-bdf, rtol 1e-8), the
 // coupled modes above 0.5 s retained (for speed: 3 s instead of 13 s; T_c1, T_c2 move by < 1e-6).
-TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping within 10 % of B(omega)",
+TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping within 0.25 % of B(omega)",
           "[verify][simulate][radiation]") {
   const std::string file = workspace().file("draugen_convolution.h5");
   const RunResult r =
@@ -453,7 +456,7 @@ TEST_CASE("verify: with radiation, T_c1, T_c2 within 0.5 % of (58) and damping w
     CHECK(s.bins <= 0.25);
     if (zeta_fd > 1e-3) {
       ++damped;
-      CHECK(rel(s.zeta, zeta_fd) <= 0.10);
+      CHECK(rel(s.zeta, zeta_fd) <= 2.5e-3);
     }
   }
   CHECK(damped == 2);  // both modes of the mixed pair radiate (zeta ~ 2e-3)
@@ -496,5 +499,40 @@ TEST_CASE("simulate --verify runs the checks that fit the run", "[verify][simula
     const Hdf5Reader f(file);
     CHECK(f.attribute_string("/verification", "passed") == "true");
     CHECK(f.read_strings("/verification/label").size() >= 1);  // the release shows its modes
+  }
+}
+
+// End-to-end damping at the estimator's floor (issue 25, item 5). A state-space run integrates the linear
+// ODE x' = A x + B u, which the file stores (/statespace/A): its poles are known exactly (eigenvalues of A,
+// computed here with Eigen, not by the program). The free decay is a sum of damped modes of that system, so
+// the pencil's zeta and undamped period 2 pi / |s| of T_c1, T_c2 must match the nearest poles up to what the
+// estimator reaches on a clean record of this length (the floor: the integrator's rtol 1e-8 and the 0.05-s
+// sampling of a 1200-s record; noise-free synthetic records reach 4e-12, test_spectral). The remaining gap
+// to the frequency-domain estimate from B(omega_k) (the previous case) is that estimate's own first-order
+// error (the damping matrix is not proportional and B varies across the resonance), not the estimator's.
+// Measured (modes above 0.5 s): T_c1 period 4.0e-10, zeta 2.8e-7 (2.082026e-3); T_c2 5.2e-10, 1.9e-7
+// (1.695715e-3). Tolerances: period 1e-8, zeta 1e-6 (the issue's estimator 2 % and end to end 10 %).
+TEST_CASE("verify: identified damping of a state-space run against the exact poles of its system",
+          "[verify][simulate][radiation]") {
+  const std::string file = workspace().file("draugen_statespace.h5");
+  const RunResult r =
+      run("simulate scenarios/draugen-free-decay.toml --set simulation.radiation=state-space"
+          " --set simulation.mode_cutoff_period=0.5 -o " +
+          file + " --verify");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  const Eigen::MatrixXd A = Hdf5Reader(file).read_matrix("/statespace/A");
+  const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  for (int k = 1; k <= 2; ++k) {
+    const StoredMode s = stored(file, "Tc" + std::to_string(k));
+    std::complex<double> best = 0.0;
+    for (int i = 0; i < poles.size(); ++i)
+      if (poles(i).imag() > 0.0 && std::abs(2.0 * kPi / std::abs(poles(i)) - s.pencil) <
+                                       std::abs(2.0 * kPi / std::abs(best) - s.pencil))
+        best = poles(i);
+    const double zeta = -best.real() / std::abs(best), period = 2.0 * kPi / std::abs(best);
+    CAPTURE(k, s.pencil, period, s.zeta, zeta);
+    CHECK(rel(s.pencil, period) < 1e-8);
+    CHECK(rel(s.zeta, zeta) < 1e-6);
   }
 }
