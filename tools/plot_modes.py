@@ -9,7 +9,13 @@ Datasets (h5py only): /grid/z, /eigen/structural_periods, /eigen/structural_mode
 the coupled modes from /coupled/mode_shapes on /coupled/z (scaled to a 1-m wall elevation) with
 /coupled/free_surface/r and /coupled/free_surface/elevation, when the file has them, else
 /eigen/coupled_modes on /grid/z (int W^2 dz = 1) and no free-surface panel.
+
+Scaling drawn: in the tower panel every coupled mode is scaled to max |W_c(z)| = 1 so that sloshing-type
+modes (whose tower deflection is small against their wall elevation) are as visible as the structural
+ones; the legend gives max |W_c| per metre of wall elevation, the file's figure-7 scaling. The free
+surface is drawn as in the file: 1 m at the shaft wall for every mode (figure 7).
 """
+import textwrap
 import argparse
 
 import h5py
@@ -24,8 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 KIND_STYLES = {"structural": "-", "mixed": "--", "sloshing": ":"}
 
 
-def strings(ds):
-    return [s.decode() if isinstance(s, bytes) else str(s) for s in ds[()]]
+strings = figure_file.strings
 
 
 def main():
@@ -39,11 +44,7 @@ def main():
         z = f["/grid/z"][()]
         ts = f["/eigen/structural_periods"][()]
         ws = f["/eigen/structural_modes"][()]
-        name = ""
-        for line in str(f.attrs.get("model", "")).splitlines():
-            if line.strip().startswith("name"):
-                name = line.split("=", 1)[1].strip().strip("'\"")
-                break
+        name = figure_file.toml_name(f.attrs.get("model", ""))
         coupled = None
         if "/coupled/mode_shapes" in f:
             coupled = dict(z=f["/coupled/z"][()], w=f["/coupled/mode_shapes"][()],
@@ -56,11 +57,12 @@ def main():
             coupled = dict(z=z, w=f["/eigen/coupled_modes"][()], periods=f["/eigen/coupled_periods"][()],
                            kinds=strings(f["/eigen/coupled_kinds"]), scaling="int W^2 dz = 1")
     panels = 1 + (coupled is not None) + (coupled is not None and "eta" in coupled)
-    fig, axes = plt.subplots(1, panels, figsize=(3.6 * panels + 0.6, 5.2), dpi=150, squeeze=False)
+    # At least 6.5 in wide: a one-panel figure (a dry, imported tower) keeps its title.
+    fig, axes = plt.subplots(1, panels, figsize=(max(6.5, 3.8 * panels + 0.6), 5.4), dpi=150, squeeze=False)
     axes = axes[0]
     ax = axes[0]
     for k in range(min(a.modes, len(ts))):
-        ax.plot(ws[k], z, lw=1.3, label=f"mode {k + 1}: T_{k + 1} = {ts[k]:.4f} s")
+        ax.plot(ws[k], z, lw=1.3, label=f"mode {k + 1}: $T_{{{k + 1}}}$ = {ts[k]:.4f} s")
     ax.axvline(0, color="0.6", lw=0.5)
     ax.set_xlabel("W(z) [m$^{-1/2}$], $\\int W^2 dz = 1$")
     ax.set_ylabel("z above the seabed [m]")
@@ -72,10 +74,14 @@ def main():
         ax = axes[1]
         for k in range(n):
             kind = coupled["kinds"][k]
-            ax.plot(coupled["w"][k], coupled["z"], KIND_STYLES.get(kind, "-"), color=f"C{k}", lw=1.2,
-                    label=f"T_c{k + 1} = {coupled['periods'][k]:.4f} s ({kind})")
+            w = coupled["w"][k]
+            # Each mode to max |W_c| = 1, its sign kept so that the tip moves to +W (as the paper draws them).
+            big = w[np.argmax(np.abs(w))]
+            scale = 1.0 / big if big != 0 else 1.0
+            ax.plot(w * scale, coupled["z"], KIND_STYLES.get(kind, "-"), color=f"C{k}", lw=1.2,
+                    label=f"$T_{{c{k + 1}}}$ = {coupled['periods'][k]:.4f} s ({kind}), max |W_c| = {abs(big):.3g} m")
         ax.axvline(0, color="0.6", lw=0.5)
-        ax.set_xlabel(f"W_c(z) [m], {coupled['scaling']}")
+        ax.set_xlabel(f"W_c(z) / max |W_c|  (legend: max |W_c|, {coupled['scaling']})", fontsize=8)
         ax.set_title("coupled modes (58): tower, cf. fig. 7", fontsize=9)
         ax.legend(fontsize=7, loc="lower right")
         ax.grid(True, lw=0.3)
@@ -87,14 +93,15 @@ def main():
                 kind = coupled["kinds"][k]
                 # The profile across the shaft in the Oyz plane: zeta(-y) = -zeta(y) (sin theta).
                 ax.plot(np.concatenate([-r[::-1], r]), np.concatenate([-eta[::-1], eta]),
-                        KIND_STYLES.get(kind, "-"), color=f"C{k}", lw=1.2, label=f"T_c{k + 1} ({kind})")
+                        KIND_STYLES.get(kind, "-"), color=f"C{k}", lw=1.2, label=f"$T_{{c{k + 1}}}$ ({kind})")
             ax.axhline(0, color="0.6", lw=0.5)
             ax.set_xlabel("y across the shaft [m]")
             ax.set_ylabel("free-surface elevation [m]")
             ax.set_title("coupled modes: inner free surface (theta = pi/2)", fontsize=9)
             ax.legend(fontsize=7, loc="upper left")
             ax.grid(True, lw=0.3)
-    fig.suptitle(f"{name or a.file}: eigenmodes", fontsize=10)
+    fig.suptitle("\n".join(textwrap.wrap(f"{name or a.file}: eigenmodes", int(14 * fig.get_figwidth()))),
+                 fontsize=10)
     figure_file.save(fig, a.output, a.file, "_modes.png")
 
 

@@ -15,6 +15,8 @@
 #include "cli/ModelOptions.hpp"
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
+#include "eigen/EigenReport.hpp"
+#include "output/EigenOutput.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/TextFile.hpp"
 #include "response/FrequencyResponse.hpp"
@@ -190,6 +192,8 @@ int run_rao(const RaoArgs& a) {
                     "with elevation Re{exp(-i omega t)} at the axis; columns: real, imaginary"));
     const std::vector<double> w(omega.data(), omega.data() + omega.size());
     f.write("/rao/omega", w, "rad/s", "angular frequency");
+    // The eigenperiods the plot marks (tools/plot_rao.py): the report of `eigen MODEL` (8 modes).
+    write_eigen_periods(f, make_eigen_report(an, 8));
     f.write("/rao/tip", re_im(r.tip), "m/m", "tip displacement W(L)");
     f.write("/rao/tip_acceleration", re_im(r.tip_acceleration), "m/s^2/m", "tip acceleration");
     f.write("/rao/wall_elevation", re_im(r.wall_elevation), "m/m", "inner free surface at the shaft wall");

@@ -145,6 +145,25 @@ void write_coupled_modes(Hdf5File& f, const EigenAnalysis& an, const std::vector
 
 }  // namespace
 
+void write_eigen_periods(Hdf5File& f, const EigenReport& r) {
+  std::vector<double> ts;
+  for (const auto& m : r.structural) ts.push_back(m.period);
+  f.write("/eigen/structural_periods", ts, "s", "structural eigenperiods T_k of (57)");
+  f.write("/eigen/sloshing_periods", r.sloshing_periods, "s", "natural sloshing periods T_sk of (63)");
+  if (!r.coupled.empty()) {
+    std::vector<double> tc;
+    std::vector<std::string> kinds;
+    for (const auto& m : r.coupled) tc.push_back(m.period), kinds.push_back(m.kind);
+    f.write("/eigen/coupled_periods", tc, "s", "coupled structure-sloshing eigenperiods T_ck of (58)");
+    f.write_strings("/eigen/coupled_kinds", kinds,
+                    "structural | sloshing | mixed (README: classification rule)");
+  }
+  f.write("/eigen/heave_dry_period", std::vector<double>{r.heave_dry_period}, "s",
+          "dry heave period T0 of (40)");
+  f.write("/eigen/heave_period", std::vector<double>{r.heave_period}, "s",
+          "heave period T_c0, the root of (40) with A33 (NaN without heave added mass)");
+}
+
 void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const EigenReport& r,
                       const std::function<void(Hdf5File&)>& more) {
   const double L = an.model().tower.length;
@@ -171,27 +190,14 @@ void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const Ei
   f.attribute("/", "hydro_external", r.hydro_external);
   f.attribute("/", "hydro_internal", r.hydro_internal);
   f.write("/grid/z", z, "m", "vertical coordinate above the seabed");
-  std::vector<double> ts, tsl;
-  for (const auto& m : r.structural) ts.push_back(m.period);
-  f.write("/eigen/structural_periods", ts, "s", "structural eigenperiods T_k of (57)");
+  write_eigen_periods(f, r);
   f.write("/eigen/structural_modes", shapes(r.structural), "m^-1/2",
           "W(z) per mode (rows) on /grid/z, normalised int W^2 dz = 1");
-  f.write("/eigen/sloshing_periods", r.sloshing_periods, "s", "natural sloshing periods T_sk of (63)");
   if (!r.coupled.empty()) {
-    std::vector<double> tc;
-    std::vector<std::string> kinds;
-    for (const auto& m : r.coupled) tc.push_back(m.period), kinds.push_back(m.kind);
-    f.write("/eigen/coupled_periods", tc, "s", "coupled structure-sloshing eigenperiods T_ck of (58)");
-    f.write_strings("/eigen/coupled_kinds", kinds,
-                    "structural | sloshing | mixed (README: classification rule)");
     f.write("/eigen/coupled_modes", shapes(r.coupled), "m^-1/2",
             "structural component W_c(z) per coupled mode on /grid/z, int W^2 dz = 1");
+    write_coupled_modes(f, an, r.coupled, z);
   }
-  if (!r.coupled.empty()) write_coupled_modes(f, an, r.coupled, z);
-  f.write("/eigen/heave_dry_period", std::vector<double>{r.heave_dry_period}, "s",
-          "dry heave period T0 of (40)");
-  f.write("/eigen/heave_period", std::vector<double>{r.heave_period}, "s",
-          "heave period T_c0, the root of (40) with A33 (NaN without heave added mass)");
   f.write("/eigen/heave_added_mass_ratio", std::vector<double>{r.heave_added_mass_ratio}, "1",
           "A33 / (M_p + M_b + M_l) at T_c0");
   f.write("/basis/size", std::vector<double>{double(r.basis_size)}, "1", an.basis().description());
