@@ -96,7 +96,7 @@ def period_axis(ax, lo, hi):
 
 
 # Model keys as the paper writes them (display only; the keys themselves stay in the label).
-_KEY_SYMBOLS = {"soil.shear_modulus": "$G_s$", "top_body.mass": "$M_p$", "top_body.centre_of_gravity": "$z_{Cp}$",
+KEY_SYMBOLS = {"soil.shear_modulus": "$G_s$", "top_body.mass": "$M_p$", "top_body.centre_of_gravity": "$z_{Cp}$",
                 "top_body.radius_of_gyration": "$r_g$", "model.soil.shear_modulus": "$G_s$",
                 "damping.structural_ratio": "$\\zeta$"}
 
@@ -108,7 +108,7 @@ def unit_text(units):
 
 def key_label(key, units=None):
     """`soil.shear_modulus` with units `N/m^2` -> `$G_s$ = soil.shear_modulus [N/m²]`."""
-    symbol = _KEY_SYMBOLS.get(key)
+    symbol = KEY_SYMBOLS.get(key)
     label = f"{symbol} = {key}" if symbol else key
     return f"{label} [{unit_text(units)}]" if units else label
 

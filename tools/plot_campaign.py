@@ -122,8 +122,10 @@ def histograms(a, c, prefix):
         e, n = c["edges"][j], c["counts"][j]
         ax.stairs(n, e, fill=True, color="C0", alpha=0.8)
         q05, q95 = np.quantile(yj, [0.05, 0.95])
-        ax.axvline(yj.mean(), color="k", lw=1.0, label=f"mean {yj.mean():.4g}")
-        ax.axvline(q05, color="k", lw=0.7, ls=":", label=f"5/95 % {q05:.4g} / {q95:.4g}")
+        # Enough digits to tell the quantiles apart however narrow the spread (T_c4: 1.88030 .. 1.88044 s).
+        digits = max(4, int(np.ceil(np.log10(np.abs(yj).max() / max(np.ptp(yj), 1e-300)))) + 2)
+        ax.axvline(yj.mean(), color="k", lw=1.0, label=f"mean {yj.mean():.{digits}g}")
+        ax.axvline(q05, color="k", lw=0.7, ls=":", label=f"5/95 % {q05:.{digits}g} / {q95:.{digits}g}")
         ax.axvline(q95, color="k", lw=0.7, ls=":")
         if a.band and c["yu"][j] == "s":
             lo, hi = a.band
@@ -184,9 +186,11 @@ def tornado(c, prefix):
         rr = np.nan_to_num(r)
         order = np.argsort(np.abs(rr))
         ax.barh(range(d), rr[order], color=["C3" if v < 0 else "C0" for v in rr[order]])
-        for i, v in enumerate(rr[order]):
-            ax.text(v + (0.03 if v >= 0 else -0.03), i, f"{v:+.2f}", va="center", ha="left" if v >= 0 else "right",
-                    fontsize=6.5)
+        for i, v in enumerate(rr[order]):  # the value beside its bar, inside it when the bar is long
+            inside = abs(v) > 0.8
+            ax.text(v - np.sign(v) * 0.03 if inside else v + (0.03 if v >= 0 else -0.03), i, f"{v:+.2f}",
+                    va="center", ha=("right" if v >= 0 else "left") if inside else ("left" if v >= 0 else "right"),
+                    fontsize=6.5, color="white" if inside else "k")
         ax.set_yticks(range(d))
         ax.set_yticklabels([names[k] for k in order] if j % cols == 0 else [names[k] for k in order], fontsize=7)
         ax.axvline(0, color="k", lw=0.8)
@@ -215,6 +219,7 @@ def draw_curves(ax, a, c):
         styles = {"structural": "--", "sloshing": "--", "coupled": "-"}
     colours = {"structural": "k", "sloshing": "C0", "coupled": "C3"}
     seen = set()
+    ends = []  # curve names at the right end, placed by figure_file.end_labels once the layout is final
     for g, combo in enumerate(combos):
         sel = np.array([o == combo for o in others]) & ok
         order = np.argsort(xs[sel])
@@ -222,18 +227,16 @@ def draw_curves(ax, a, c):
             kind = kind_of(yn)
             xv, yv = xs[sel][order], y[sel, j][order]
             if len(combos) > 1:  # graphs 1, 2, ... of figures 11 and 12
-                label = f"{g + 1}: " + ", ".join(f"{figure_file.key_label(c['xn'][i])} = {combo[i]:g}"
+                label = f"{g + 1}: " + ", ".join(short_value(c["xn"][i], combo[i], c["xu"][i])
                                                   for i in range(d - 1)) if j == 0 else None
                 line, = ax.plot(xv, yv, styles[kind], lw=1.2, color=f"C{g % 10}", label=label)
-                ax.annotate(str(g + 1), (xv[-1], yv[-1]), xytext=(3, 0), textcoords="offset points", fontsize=8,
-                            va="center", color=line.get_color())
+                ends.append((xv[-1], yv[-1], str(g + 1), line.get_color()))
             else:
                 symbol = {"coupled": "$T_{ck}$", "sloshing": "$T_{sk}$", "structural": "$T_{k}$"}[kind]
                 ax.plot(xv, yv, styles[kind], lw=1.3 if kind != "sloshing" else 1.0, color=colours[kind],
                         label=f"{kind} {symbol}" if kind not in seen else None)
                 seen.add(kind)
-                ax.annotate(display(yn), (xv[-1], yv[-1]), xytext=(3, 0), textcoords="offset points",
-                            fontsize=7, va="center", color=colours[kind])
+                ends.append((xv[-1], yv[-1], display(yn), colours[kind]))
     observed = None if a.no_observed else (a.observed or ((3.9, 4.3) if c["name"][:5] in OBSERVED else None))
     if observed:
         ax.axhspan(observed[0], observed[1], color="0.85", zorder=0,
@@ -257,7 +260,13 @@ def draw_curves(ax, a, c):
     ax.legend(fontsize=6.5, loc="best")
     title = f"{c['name']}: {len(xs)} grid samples" + (f", {(~ok).sum()} failed" if (~ok).any() else "")
     ax.set_title((f"{paper[0]} of Faltinsen & Timokha (2016) redrawn\n" if paper else "") + title, fontsize=9)
-    return paper
+    return paper, ends
+
+
+def short_value(key, value, units):
+    """`top_body.mass`, 2.3e7, kg -> `$M_p$ = 2.3e+07 kg` (the key itself when it has no paper symbol)."""
+    symbol = figure_file.KEY_SYMBOLS.get(key, key)
+    return f"{symbol} = {value:.4g} {figure_file.unit_text(units)}".rstrip()
 
 
 def caption(paper, width):
@@ -268,10 +277,14 @@ def grid_curves(a, c, prefix):
     """PREFIX_curves.png of a grid campaign, the paper's caption under it for fig08 ... fig13."""
     paper = PAPER.get(c["name"][:5])
     fig, ax = plt.subplots(figsize=(8.0, 6.4 if paper else 5.0), dpi=130)
-    draw_curves(ax, a, c)
+    _, ends = draw_curves(ax, a, c)
+    fig.tight_layout(rect=(0, 0.13 if paper else 0, 0.97, 1))
+    figure_file.end_labels(ax, ends)
     if not paper:
-        return save(fig, prefix + "_curves.png")
-    fig.tight_layout(rect=(0, 0.17, 1, 1))
+        fig.savefig(prefix + "_curves.png")
+        plt.close(fig)
+        print(prefix + "_curves.png")
+        return prefix + "_curves.png"
     fig.text(0.04, 0.015, caption(paper, 125), fontsize=6.8, va="bottom", ha="left", color="0.15")
     fig.savefig(prefix + "_curves.png")
     plt.close(fig)
@@ -285,11 +298,12 @@ def sheet(a, campaigns, path):
     cols = min(2, n)
     rows = (n + cols - 1) // cols
     fig = plt.figure(figsize=(7.5 * cols, 6.6 * rows), dpi=110)
-    outer = fig.add_gridspec(rows, cols, hspace=0.25, wspace=0.22, left=0.06, right=0.98, top=0.97, bottom=0.03)
+    outer = fig.add_gridspec(rows, cols, hspace=0.25, wspace=0.22, left=0.06, right=0.96, top=0.97, bottom=0.03)
     for k, c in enumerate(campaigns):
         inner = outer[k // cols, k % cols].subgridspec(2, 1, height_ratios=(4.3, 1.0), hspace=0.28)
         ax = fig.add_subplot(inner[0])
-        paper = draw_curves(ax, a, c)
+        paper, ends = draw_curves(ax, a, c)
+        figure_file.end_labels(ax, ends)
         cap = fig.add_subplot(inner[1])
         cap.axis("off")
         if paper:

@@ -58,7 +58,8 @@ def main():
                            kinds=strings(f["/eigen/coupled_kinds"]), scaling="int W^2 dz = 1")
     panels = 1 + (coupled is not None) + (coupled is not None and "eta" in coupled)
     # At least 6.5 in wide: a one-panel figure (a dry, imported tower) keeps its title.
-    fig, axes = plt.subplots(1, panels, figsize=(max(6.5, 3.8 * panels + 0.6), 5.4), dpi=150, squeeze=False)
+    fig, axes = plt.subplots(1, panels, figsize=(max(6.5, 3.8 * panels + 0.6), 5.4 + 1.0 * (coupled is not None)),
+                             dpi=150, squeeze=False)
     axes = axes[0]
     ax = axes[0]
     for k in range(min(a.modes, len(ts))):
@@ -83,7 +84,7 @@ def main():
         ax.axvline(0, color="0.6", lw=0.5)
         ax.set_xlabel(f"W_c(z) / max |W_c|  (legend: max |W_c|, {coupled['scaling']})", fontsize=8)
         ax.set_title("coupled modes (58): tower, cf. fig. 7", fontsize=9)
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=1)  # below: no curve hidden
         ax.grid(True, lw=0.3)
         if "eta" in coupled:
             ax = axes[2]

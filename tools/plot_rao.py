@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Transfer functions (RAOs) per metre of wave amplitude: one row per channel group (motions, accelerations,
-shear forces, moments, inner free surface), magnitude on a log axis (left) and unwrapped phase (right)
+rotations, shear forces, moments, inner free surface: one unit per row), magnitude on a log axis (left) and unwrapped phase (right)
 against the wave period on a log axis around the eigenperiods, which are marked and labelled.
 
 Usage: /usr/bin/python3 tools/plot_rao.py FILE.h5 [-o rao.png] [--channels tip heave ...]
@@ -33,8 +33,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 KIND_COLOURS = {"structural": "C3", "sloshing": "C0", "mixed": "C4", "heave": "C2"}
 # Groups by the unit of the channel (per metre of wave amplitude); the wall elevation has its own row.
-GROUPS = [("motions", ("m/m", "rad/m")), ("accelerations", ("m/s^2/m",)), ("shear forces", ("N/m",)),
-          ("moments", ("N m/m",)), ("inner free surface", ())]
+GROUPS = [("motions", ("m/m",)), ("rotations", ("rad/m",)), ("accelerations", ("m/s^2/m",)),
+          ("shear forces", ("N/m",)), ("moments", ("N m/m",)), ("inner free surface", ())]
 
 
 def complex_rows(d):
@@ -148,7 +148,7 @@ def main():
                 hidden.append(cname)
                 continue
             colour = f"C{k % 10}"
-            axm.plot(period[span], np.maximum(mag[span], floor), lw=1.0, color=colour, label=f"{cname} [{figure_file.unit_text(units)}]")
+            axm.plot(period[span], np.where(mag[span] > floor, mag[span], np.nan), lw=1.0, color=colour, label=f"{cname} [{figure_file.unit_text(units)}]")
             phase = np.degrees(np.unwrap(np.angle(h)))
             phase[mag <= floor] = np.nan
             axp.plot(period[span], phase[span], lw=0.9, color=colour)
@@ -175,7 +175,7 @@ def main():
         levels = figure_file.staggered_labels(ax, [p for _, p, _ in shown],
                                               [figure_file.math_name(lab) for lab, _, _ in shown],
                                               [KIND_COLOURS.get(k, "0.3") for _, _, k in shown])
-    fig.suptitle(f"{name or a.file}: transfer functions per m of wave amplitude ({what}); dashed: eigenperiods "
+    fig.suptitle(f"{name or a.file}: transfer functions per m of wave amplitude ({what})\ndashed: eigenperiods "
                  f"(red structural, blue sloshing, purple mixed, green heave)", fontsize=9)
     fig.tight_layout()
     if levels > 1:  # room for the stacked eigenperiod labels above the top row

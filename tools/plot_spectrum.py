@@ -67,7 +67,7 @@ def verify_rows(f, channel):
         ok = passed is None or passed[i] == 1
         if ok and tfft > 0:
             matched[label] = float(tfft)
-        elif not ok:
+        elif not ok and label not in failed:  # a wave run's many peaks fail under the same few labels
             failed.append(label)
     return matched, failed
 

@@ -81,7 +81,8 @@ def scaled(x, units):
     for lengths and angles): no "1e-5" offset above the axis."""
     peak = float(np.max(np.abs(x)))
     prefixes = {"m": ((1.0, ""), (1e-3, "m"), (1e-6, "µ")), "rad": ((1.0, ""), (1e-3, "m"), (1e-6, "µ")),
-                "N": ((1e6, "M"), (1e3, "k"), (1.0, "")), "N m": ((1e6, "M"), (1e3, "k"), (1.0, ""))}
+                "N": ((1e9, "G"), (1e6, "M"), (1e3, "k"), (1.0, "")),
+                "N m": ((1e9, "G"), (1e6, "M"), (1e3, "k"), (1.0, ""))}
     for factor, prefix in prefixes.get(units, ()):
         if peak >= factor or factor == prefixes[units][-1][0]:
             return x / factor, prefix + units
@@ -190,7 +191,9 @@ def main():
     if still:
         title += "\nnot drawn (does not move): " + ", ".join("/" + c for c in still)
     fig.suptitle(title, fontsize=9)
-    figure_file.save(fig, a.output, a.file, "_time_history.png")
+    # Room for the suptitle's lines above the first panel's statistics line.
+    fig.tight_layout(rect=(0, 0, 1, 1 - (0.2 + 0.06 * title.count("\n")) / fig.get_figheight()))
+    figure_file.save(fig, a.output, a.file, "_time_history.png", layout=False)
 
 
 if __name__ == "__main__":
