@@ -27,29 +27,39 @@ def _runs(mask, min_length):
 
 
 def panels(path, dark=0.35, min_side=40):
-    """Number of axes frames: rectangles whose four sides are dark lines at least min_side pixels long.
+    """Number of axes frames in the PNG (see frames)."""
+    return len(frames(path, dark, min_side))
+
+
+def frames(path, dark=0.35, min_side=40):
+    """[(x0, x1, y0, y1)] pixel boxes of the axes frames: rectangles whose four sides are dark lines at least min_side pixels long.
     A frame is found from its top side: a dark horizontal run, nothing dark above its corners, with dark
     vertical runs going down from both ends to a matching bottom side. Data lines and grids do not close
     such a rectangle."""
-    _, _, grey = load(path)
-    d = grey < dark
+    img = matplotlib.image.imread(path)
+    rgb = img[..., :3] if img.ndim == 3 else np.dstack([img] * 3)
+    d = rgb.max(axis=2) < dark  # black and dark grey only: a dense coloured trace is not a frame
     found = []
     for y in range(d.shape[0]):
         for x0, x1 in _runs(d[y], min_side):
-            # A top side has nothing dark above its corners (a line across an axes meets the side spines).
-            if y > 0 and (d[y - 1, x0] or d[y - 1, x1 - 1]):
+            # A top side has nothing dark just above its corners (a line across an axes meets the side spines,
+            # which go on above it; a spine's own end may stick out by a pixel or two).
+            if y >= 3 and (d[y - 3:y, x0].all() or d[y - 3:y, x1 - 1].all()):
                 continue
             left, right = d[y:, x0], d[y:, x1 - 1]
             down = min(_first_gap(left), _first_gap(right))
             if down < min_side:
                 continue
-            yb = y + down - 1
-            if np.mean(d[yb, x0:x1]) < 0.9:
+            # The bottom side: the lowest full row near the end of the sides (tick marks at a corner
+            # continue the side downwards by a few pixels).
+            yb = next((r for r in range(y + down - 1, max(y + min_side, y + down - 25) - 1, -1)
+                       if np.mean(d[r, x0:x1]) >= 0.9), None)
+            if yb is None:
                 continue
-            if any(abs(x0 - a) <= 3 and abs(x1 - b) <= 3 and abs(y - c) <= 3 for a, b, c in found):
+            if any(abs(x0 - a) <= 3 and abs(x1 - b) <= 3 and abs(y - c) <= 3 for a, b, c, _ in found):
                 continue
-            found.append((x0, x1, y))
-    return len(found)
+            found.append((x0, x1, y, yb))
+    return found
 
 
 def _first_gap(column):
@@ -82,3 +92,46 @@ def check(path, min_width=600, min_height=400, expected_panels=None, min_ink=0.0
     if expected_panels is not None and n != expected_panels:
         bad.append(f"{path}: {n} panels, expected {expected_panels}")
     return bad
+
+
+def colour_extent(path, box, colour, tolerance=0.08):
+    """Width (pixels) over which a line colour (r, g, b in 0..1) is drawn inside box = (x0, x1, y0, y1)."""
+    img = matplotlib.image.imread(path)[..., :3]
+    x0, x1, y0, y1 = box
+    part = img[y0 + 2:y1 - 1, x0 + 2:x1 - 1]
+    hit = np.all(np.abs(part - np.asarray(colour)) < tolerance, axis=2)
+    cols = np.flatnonzero(hit.any(axis=0))
+    return int(cols[-1] - cols[0] + 1) if cols.size else 0
+
+
+def edge_blank(path, columns=2):
+    """True when the leftmost and rightmost pixel columns are background: no title or label runs off the
+    picture."""
+    _, _, grey = load(path)
+    return bool(np.all(grey[:, :columns] > 0.97) and np.all(grey[:, -columns:] > 0.97))
+
+
+def svg_text(path):
+    """The text pieces of an SVG written with svg.fonttype none (matplotlib splits mathtext into pieces),
+    non-breaking spaces as spaces."""
+    import re
+    s = open(path, encoding="utf-8").read()
+    s = s[s.find("</metadata>"):] if "</metadata>" in s else s
+    s = re.sub(r"<style.*?</style>", "", s, flags=re.S)
+    return [t.strip().replace("\xa0", " ") for t in re.sub(r"<[^>]+>", "\n", s).split("\n") if t.strip()]
+
+
+def run_tool(tool, args, svg=False):
+    """Runs tools/<tool> with /usr/bin/python3; with svg=True the text of an SVG output stays text
+    (MATPLOTLIBRC pointing at a matplotlibrc with svg.fonttype: none). Returns the CompletedProcess."""
+    import os
+    import subprocess
+    import tempfile
+    env = dict(os.environ)
+    if svg:
+        rc = tempfile.mkdtemp()
+        with open(os.path.join(rc, "matplotlibrc"), "w") as f:
+            f.write("svg.fonttype: none\n")
+        env["MATPLOTLIBRC"] = rc
+    return subprocess.run(["/usr/bin/python3", os.path.join("tools", tool)] + list(args), capture_output=True,
+                          text=True, env=env)
