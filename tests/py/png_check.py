@@ -32,8 +32,8 @@ def panels(path, dark=0.35, min_side=40):
 
 
 def frames(path, dark=0.35, min_side=40):
-    """[(x0, x1, y0, y1)] pixel boxes of the axes frames: rectangles whose four sides are dark lines at least min_side pixels long.
-    A frame is found from its top side: a dark horizontal run, nothing dark above its corners, with dark
+    """[(x0, x1, y0, y1)] pixel boxes of the axes frames: rectangles whose four sides are dark lines at
+    least min_side pixels long. A frame is found from its top side: a dark horizontal run, nothing dark above its corners, with dark
     vertical runs going down from both ends to a matching bottom side. Data lines and grids do not close
     such a rectangle."""
     img = matplotlib.image.imread(path)
@@ -41,15 +41,21 @@ def frames(path, dark=0.35, min_side=40):
     d = rgb.max(axis=2) < dark  # black and dark grey only: a dense coloured trace is not a frame
     found = []
     for y in range(d.shape[0]):
-        for x0, x1 in _runs(d[y], min_side):
+        for r0, r1 in _runs(d[y], min_side):
+            # The corners: the outermost columns near the run's ends from which a side goes down (a tick mark
+            # at a corner lengthens the run by a few pixels).
+            xs = [x for x in list(range(r0, min(r0 + 12, r1))) + list(range(max(r1 - 12, r0), r1))
+                  if _first_gap(d[y:, x]) >= min_side]
+            if not xs:
+                continue
+            x0, x1 = min(xs), max(xs) + 1
+            if x1 - x0 < min_side:
+                continue
             # A top side has nothing dark just above its corners (a line across an axes meets the side spines,
             # which go on above it; a spine's own end may stick out by a pixel or two).
             if y >= 3 and (d[y - 3:y, x0].all() or d[y - 3:y, x1 - 1].all()):
                 continue
-            left, right = d[y:, x0], d[y:, x1 - 1]
-            down = min(_first_gap(left), _first_gap(right))
-            if down < min_side:
-                continue
+            down = min(_first_gap(d[y:, x0]), _first_gap(d[y:, x1 - 1]))
             # The bottom side: the lowest full row near the end of the sides (tick marks at a corner
             # continue the side downwards by a few pixels).
             yb = next((r for r in range(y + down - 1, max(y + min_side, y + down - 25) - 1, -1)
@@ -121,17 +127,16 @@ def svg_text(path):
     return [t.strip().replace("\xa0", " ") for t in re.sub(r"<[^>]+>", "\n", s).split("\n") if t.strip()]
 
 
-def run_tool(tool, args, svg=False):
-    """Runs tools/<tool> with /usr/bin/python3; with svg=True the text of an SVG output stays text
-    (MATPLOTLIBRC pointing at a matplotlibrc with svg.fonttype: none). Returns the CompletedProcess."""
+def run_tool(tool, args, svg_dir=None):
+    """Runs tools/<tool> with /usr/bin/python3; with svg_dir the text of an SVG output stays text
+    (MATPLOTLIBRC pointing at a matplotlibrc with svg.fonttype: none, written into svg_dir). Returns the
+    CompletedProcess."""
     import os
     import subprocess
-    import tempfile
     env = dict(os.environ)
-    if svg:
-        rc = tempfile.mkdtemp()
-        with open(os.path.join(rc, "matplotlibrc"), "w") as f:
+    if svg_dir:
+        with open(os.path.join(svg_dir, "matplotlibrc"), "w") as f:
             f.write("svg.fonttype: none\n")
-        env["MATPLOTLIBRC"] = rc
+        env["MATPLOTLIBRC"] = svg_dir
     return subprocess.run(["/usr/bin/python3", os.path.join("tools", tool)] + list(args), capture_output=True,
                           text=True, env=env)

@@ -57,7 +57,7 @@ def picture(tool, args, expected_panels, svg=None):
         check(png_check.edge_blank(png), f"{os.path.basename(png)}: nothing runs off the left or right edge")
     if svg is None:
         return []
-    s = png_check.run_tool(tool, [args[0], "-o", svg] + [x for x in args[1:] if x != "-o"], svg=True)
+    s = png_check.run_tool(tool, [args[0], "-o", svg] + list(args[1:]), svg_dir=os.path.dirname(svg))
     check(s.returncode == 0, f"{tool} as SVG exits 0 ({s.stderr.strip()[-200:]})")
     return png_check.svg_text(svg)
 
