@@ -14,7 +14,8 @@ fastest-varying parameter (the last [[parameter]]), one curve per combination of
 grids (names fig08... fig13) the paper's figure number and caption are printed under the curves, and for
 the Draugen figures the full-scale observed range 3.9-4.3 s of T1 and T_s1 (section 5.2) is shaded
 (`--observed` changes it, `--no-observed` drops it). PREFIX defaults to the file name without .h5; each
-path is printed. Several files draw each in turn; `--sheet PNG` draws grid campaigns into one sheet instead,
+path is printed; `--format svg` (or pdf) writes vector pictures instead of PNGs. Several files draw each
+in turn; `--sheet PNG` draws grid campaigns into one sheet instead,
 two columns, each redrawn figure above the paper's caption.
 
 Names are the paper's: structural_periods[0] -> T1, sloshing_periods[0] -> Ts1, coupled_periods[0] ->
@@ -72,6 +73,7 @@ POINT_M = {"fig11": {"top_body.centre_of_gravity": 13.75, "top_body.radius_of_gy
 OBSERVED = {"fig08", "fig09", "fig11", "fig12"}
 
 strings = figure_file.strings
+EXT = ["png"]  # the file type of the pictures (--format)
 
 
 def display(name):
@@ -139,7 +141,7 @@ def histograms(a, c, prefix):
     for j in range(m, rows * cols):
         axes[j // cols][j % cols].axis("off")
     fig.suptitle(f"{c['name']}: {ok.sum()} of {len(ok)} samples ran ({c['method']})", fontsize=10)
-    return save(fig, prefix + "_histograms.png")
+    return save(fig, prefix + "_histograms." + EXT[0])
 
 
 def scatter(c, prefix):
@@ -163,7 +165,7 @@ def scatter(c, prefix):
             plain_axis(ax, "y")
             ax.tick_params(labelsize=6)
     fig.suptitle(f"{c['name']}: outputs against inputs (x: failed samples)", fontsize=9)
-    return save(fig, prefix + "_scatter.png")
+    return save(fig, prefix + "_scatter." + EXT[0])
 
 
 def tornado(c, prefix):
@@ -202,7 +204,7 @@ def tornado(c, prefix):
         axes[j // cols][j % cols].axis("off")
     fig.suptitle(f"{c['name']}: rank correlation of each output with each input ({c['ok'].sum()} samples)",
                  fontsize=10)
-    return save(fig, prefix + "_tornado.png")
+    return save(fig, prefix + "_tornado." + EXT[0])
 
 
 def draw_curves(ax, a, c):
@@ -281,15 +283,15 @@ def grid_curves(a, c, prefix):
     fig.tight_layout(rect=(0, 0.13 if paper else 0, 0.97, 1))
     figure_file.end_labels(ax, ends)
     if not paper:
-        fig.savefig(prefix + "_curves.png")
+        fig.savefig(prefix + "_curves." + EXT[0])
         plt.close(fig)
-        print(prefix + "_curves.png")
-        return prefix + "_curves.png"
+        print(prefix + "_curves." + EXT[0])
+        return prefix + "_curves." + EXT[0]
     fig.text(0.04, 0.015, caption(paper, 125), fontsize=6.8, va="bottom", ha="left", color="0.15")
-    fig.savefig(prefix + "_curves.png")
+    fig.savefig(prefix + "_curves." + EXT[0])
     plt.close(fig)
-    print(prefix + "_curves.png")
-    return prefix + "_curves.png"
+    print(prefix + "_curves." + EXT[0])
+    return prefix + "_curves." + EXT[0]
 
 
 def sheet(a, campaigns, path):
@@ -370,9 +372,12 @@ def main():
     ap.add_argument("--observed", nargs=2, type=float, default=None, metavar=("LO", "HI"),
                     help="observed period range shaded on grid curves (default: 3.9 4.3 on the Draugen figures)")
     ap.add_argument("--no-observed", action="store_true", help="no observed range on grid curves")
+    ap.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
+                    help="file type of the pictures (default png; svg and pdf for reports)")
     a = ap.parse_args()
     if a.output and len(a.h5) > 1:
         raise SystemExit("-o names the PNGs of one campaign file; give one file, or --sheet for several")
+    EXT[0] = a.format
     campaigns = [read(path) for path in a.h5]
     if a.sheet:
         grids = [c for c in campaigns if c["method"] == "grid"]

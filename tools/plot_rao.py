@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Transfer functions (RAOs) per metre of wave amplitude: one row per channel group (motions, accelerations,
-rotations, shear forces, moments, inner free surface: one unit per row), magnitude on a log axis (left) and unwrapped phase (right)
-against the wave period on a log axis around the eigenperiods, which are marked and labelled.
+"""Transfer functions (RAOs) per metre of wave amplitude: one row per channel group (motions, rotations,
+accelerations, shear forces, moments, inner free surface: one unit per row), magnitude on a log axis (left)
+and unwrapped phase (right) against the wave period on a log axis around the eigenperiods, which are marked
+and labelled.
 
 Usage: /usr/bin/python3 tools/plot_rao.py FILE.h5 [-o rao.png] [--channels tip heave ...]
        [--periods LO HI | --full] [--floor 1e-6]
@@ -148,7 +149,8 @@ def main():
                 hidden.append(cname)
                 continue
             colour = f"C{k % 10}"
-            axm.plot(period[span], np.where(mag[span] > floor, mag[span], np.nan), lw=1.0, color=colour, label=f"{cname} [{figure_file.unit_text(units)}]")
+            axm.plot(period[span], np.where(mag[span] > floor, mag[span], np.nan), lw=1.0, color=colour,
+                     label=f"{cname} [{figure_file.unit_text(units)}]")
             phase = np.degrees(np.unwrap(np.angle(h)))
             phase[mag <= floor] = np.nan
             axp.plot(period[span], phase[span], lw=0.9, color=colour)

@@ -33,7 +33,8 @@ def panels(path, dark=0.35, min_side=40):
 
 def frames(path, dark=0.35, min_side=40):
     """[(x0, x1, y0, y1)] pixel boxes of the axes frames: rectangles whose four sides are dark lines at
-    least min_side pixels long. A frame is found from its top side: a dark horizontal run, nothing dark above its corners, with dark
+    least min_side pixels long. A frame is found from its top side: a dark horizontal run, nothing dark above
+    its corners, with dark
     vertical runs going down from both ends to a matching bottom side. Data lines and grids do not close
     such a rectangle."""
     img = matplotlib.image.imread(path)

@@ -7,7 +7,8 @@ repo). Checks:
 - `tools/plot_rao.py` reads a rao file (issue 18: a KeyError before, `omega` is under /rao): Draugen, 0.2-6
   rad/s with a section at z = 100 m, one row of magnitude and phase per unit group (motions, accelerations,
   shear forces, moments, inner free surface): 10 panels; the rao file carries /eigen/coupled_periods equal
-  to `eigen --json`'s to 1e-10 (its 12 printed digits: the same report), and every coupled period inside the plotted span is
+  to `eigen --json`'s to 1e-10 (its 12 printed digits: the same report), and every coupled period inside the
+  plotted span is
   labelled; `--full` spans the whole grid, whose longest period 2 pi / 0.2 = 31.4 s is on the axis;
 - the eigenperiod labels do not overlap: figure_file.staggered_labels on three periods 1 % apart gives
   three boxes of which no two intersect (measured in the renderer);
