@@ -13,7 +13,7 @@ fastest-varying parameter (the last [[parameter]]), one curve per combination of
 2, ... as in the paper), on a log axis when the campaign file asks for `spacing = "log"`; for the paper's
 grids (names fig08... fig13) the paper's figure number and caption are printed under the curves, and for
 the Draugen figures the full-scale observed range 3.9-4.3 s of T1 and T_s1 (section 5.2) is shaded
-(`--observed` changes it, `--no-observed` drops it). PREFIX defaults to the file name without .h5; each
+(`--observed` changes it, `--no-observed` drops it); the values fig. 13's caption prints are marked x. PREFIX defaults to the file name without .h5; each
 path is printed; `--format svg` (or pdf) writes vector pictures instead of PNGs. Several files draw each
 in turn; `--sheet PNG` draws grid campaigns into one sheet instead,
 two columns, each redrawn figure above the paper's caption.
@@ -69,6 +69,10 @@ PAPER = {
 # The paper's point M (the mean scenario, Appendix C) on figures 11 and 12: {key: value}.
 POINT_M = {"fig11": {"top_body.centre_of_gravity": 13.75, "top_body.radius_of_gyration": 28.0},
            "fig12": {"top_body.centre_of_gravity": 13.75, "top_body.mass": 2.3e7}}
+# Values the paper prints for a figure: {figure: (x, {output: period})}; fig. 13's caption at G_s = 5e8 N/m^2.
+PAPER_POINTS = {"fig13": (5.0e8, {"structural_periods[0]": 3.0203, "structural_periods[1]": 0.6845,
+                                  "sloshing_periods[0]": 3.0262, "coupled_periods[0]": 3.0498,
+                                  "coupled_periods[1]": 2.9968})}
 # Draugen's observed range of T1 and Ts1, 3.9-4.3 s (section 5.2), shown on the paper's Draugen figures.
 OBSERVED = {"fig08", "fig09", "fig11", "fig12"}
 
@@ -254,6 +258,11 @@ def draw_curves(ax, a, c):
                 ym = np.interp(xm, xs[sel][order], y[sel, 0][order])
                 ax.plot([xm], [ym], "o", color="k", ms=5, zorder=5)
                 ax.annotate(f"M ({ym:.3f} s)", (xm, ym), xytext=(5, -12), textcoords="offset points", fontsize=8)
+    printed = PAPER_POINTS.get(c["name"][:5])
+    if printed:
+        shown = [(printed[0], v) for n, v in printed[1].items() if n in c["yn"]]
+        if shown:
+            ax.plot(*zip(*shown), "x", color="k", ms=6, mew=1.2, zorder=6, label="the paper's values (caption)")
     if c["spacing"][d - 1] == "log":
         ax.set_xscale("log")
     ax.set_xlabel(figure_file.key_label(c["xn"][d - 1], c["xu"][d - 1]), fontsize=8)
