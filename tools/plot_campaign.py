@@ -91,9 +91,18 @@ def kind_of(name):
 
 
 def plain_axis(ax, axis="x"):
-    """Full numbers on the tick labels: no offset ("+1.88") and no scientific factor for periods."""
-    getattr(ax, f"{axis}axis").set_major_formatter(matplotlib.ticker.ScalarFormatter(useOffset=False))
-    getattr(ax, f"{axis}axis").set_major_locator(matplotlib.ticker.MaxNLocator(4))
+    """Full numbers on the tick labels: no offset ("+1.88") and no common factor ("1e-5") above the axis;
+    very small or large values as 2.5e-06."""
+    a = getattr(ax, f"{axis}axis")
+    lo, hi = getattr(ax, f"get_{axis}lim")()
+    big = max(abs(lo), abs(hi))
+    if 0 < big < 1e-3 or big >= 1e5:
+        a.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:.3g}"))
+    else:
+        f = matplotlib.ticker.ScalarFormatter(useOffset=False)
+        f.set_scientific(False)
+        a.set_major_formatter(f)
+    a.set_major_locator(matplotlib.ticker.MaxNLocator(4))
 
 
 def constant(values):
@@ -159,7 +168,7 @@ def scatter(c, prefix):
             if (~ok).any():
                 ax.plot(c["x"][~ok, k], np.full((~ok).sum(), np.nanmin(c["y"][ok, j]) if ok.any() else 0), "x",
                         ms=3, color="C3")
-            r = c["rho"][j, k]
+            r = np.nan if constant(c["y"][ok, j]) else c["rho"][j, k]
             ax.text(0.03, 0.9, f"ρ = {r:+.2f}" if np.isfinite(r) else "ρ: none (constant)", transform=ax.transAxes,
                     fontsize=7, bbox=dict(facecolor="white", edgecolor="none", alpha=0.7, pad=1))
             if j == m - 1:
@@ -167,6 +176,7 @@ def scatter(c, prefix):
             if k == 0:
                 ax.set_ylabel(f"{display(c['yn'][j])} [{figure_file.unit_text(c['yu'][j])}]", fontsize=7)
             plain_axis(ax, "y")
+            plain_axis(ax, "x")
             ax.tick_params(labelsize=6)
     fig.suptitle(f"{c['name']}: outputs against inputs (x: failed samples)", fontsize=9)
     return save(fig, prefix + "_scatter." + EXT[0])
@@ -183,7 +193,7 @@ def tornado(c, prefix):
         ax = axes[j // cols][j % cols]
         ax.set_title(display(c["yn"][j]), fontsize=9)
         r = c["rho"][j]
-        if not np.isfinite(r).any():
+        if not np.isfinite(r).any() or constant(c["y"][c["ok"], j]):
             ax.text(0.5, 0.5, "constant output:\nno rank correlation", ha="center", va="center",
                     transform=ax.transAxes, fontsize=8)
             ax.set_xticks([])
@@ -327,7 +337,7 @@ def sheet(a, campaigns, path):
 
 
 def save(fig, path):
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.3 / fig.get_figheight()))  # room for the suptitle
     fig.savefig(path)
     plt.close(fig)
     print(path)

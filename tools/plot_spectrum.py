@@ -12,8 +12,9 @@ padding, one-sided, divided by the coherent gain). The direct periods are those 
 for the heave channel). A label carries `*` only when verify paired a peak with that mode and the mode
 passed (/verification/passed = 1); the modes verify failed are named in the title. A wave run also marks
 the wave period (regular) or the peak period Tp (irregular). The span covers the first six direct periods
-and every peak verify found (and the wave period), with margins; `--periods` overrides it. Reads the file
-with h5py only.
+and every peak verify found (and the wave period), with margins; `--periods` overrides it. On an irregular
+sea the raw FFT (grey) is a band of noise; the RMS over bands of 1 % of the period is drawn over it. Reads
+the file with h5py only.
 """
 import argparse
 
@@ -84,6 +85,20 @@ def wave_period(f):
     return None
 
 
+def band_rms(period, amp, width=0.01):
+    """(centres, RMS of amp) over consecutive bands of period of relative width `width`."""
+    if period.size == 0:
+        return period, amp
+    edges = np.exp(np.arange(np.log(period.min()), np.log(period.max()) + width, width))
+    k = np.digitize(period, edges)
+    centres, values = [], []
+    for b in np.unique(k):
+        sel = k == b
+        centres.append(np.exp(np.log(period[sel]).mean()))
+        values.append(np.sqrt(np.mean(amp[sel] ** 2)))
+    return np.array(centres), np.array(values)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("file", help="HDF5 output of monotower simulate (after monotower verify, or not)")
@@ -110,6 +125,8 @@ def main():
             else ("/eigen/heave_period" if channel == "heave/displacement" else "/eigen/coupled_periods")
         found, failed = verify_rows(f, channel)
         wave = wave_period(f)
+        irregular = "/wave/elevation" in f and figure_file.text(f["/wave/elevation"].attrs.get("kind", "")) != \
+            "regular"
         name = figure_file.toml_name(f.attrs.get("scenario", ""))
     keep = freq > 0
     period, amp = 1.0 / freq[keep], amp[keep]
@@ -120,7 +137,12 @@ def main():
     shown = [(lab, p, k) for lab, p, k in direct if lo <= p <= hi]
     inside = (period >= lo) & (period <= hi)
     fig, ax = plt.subplots(figsize=(10.0, 4.8), dpi=140)
-    ax.plot(period[inside], amp[inside], color="k", lw=0.6, label=f"|FFT| of /{channel}", zorder=2)
+    if irregular:  # a long random record: the raw FFT is a band of noise; its RMS in 1 % bands reads
+        ax.plot(period[inside], amp[inside], color="0.75", lw=0.4, label=f"|FFT| of /{channel}", zorder=2)
+        pc, ac = band_rms(period[inside], amp[inside])
+        ax.plot(pc, ac, color="k", lw=1.0, label="RMS over 1 % bands of period", zorder=3)
+    else:
+        ax.plot(period[inside], amp[inside], color="k", lw=0.6, label=f"|FFT| of /{channel}", zorder=2)
     if not a.linear:
         ax.set_yscale("log")
         top = amp[inside].max() if inside.any() and amp[inside].max() > 0 else 1.0

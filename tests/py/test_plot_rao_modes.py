@@ -82,7 +82,7 @@ def main():
     binary = sys.argv[1]
     with tempfile.TemporaryDirectory() as tmp:
         rao = os.path.join(tmp, "rao.h5")
-        run([binary, "rao", "models/draugen.toml", "--omega-from", "0.2", "--omega-to", "6", "--count", "80",
+        run([binary, "rao", "models/draugen.toml", "--omega-from", "0.2", "--omega-to", "6", "--count", "40",
              "--height", "100", "-o", rao])
         js = json.loads(run([binary, "eigen", "models/draugen.toml", "--json"]).stdout)
         with h5py.File(rao, "r") as f:
