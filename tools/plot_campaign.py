@@ -13,10 +13,10 @@ fastest-varying parameter (the last [[parameter]]), one curve per combination of
 2, ... as in the paper), on a log axis when the campaign file asks for `spacing = "log"`; for the paper's
 grids (names fig08... fig13) the paper's figure number and caption are printed under the curves, and for
 the Draugen figures the full-scale observed range 3.9-4.3 s of T1 and T_s1 (section 5.2) is shaded
-(`--observed` changes it, `--no-observed` drops it); the values fig. 13's caption prints are marked x. PREFIX defaults to the file name without .h5; each
-path is printed; `--format svg` (or pdf) writes vector pictures instead of PNGs. Several files draw each
-in turn; `--sheet PNG` draws grid campaigns into one sheet instead,
-two columns, each redrawn figure above the paper's caption.
+(`--observed` changes it, `--no-observed` drops it); the values fig. 13's caption prints are marked x.
+PREFIX defaults to the file name without .h5; each path is printed; `--format svg` (or pdf) writes vector
+pictures instead of PNGs. Several files draw each in turn; `--sheet PNG` draws grid campaigns into one
+sheet instead, two columns, each redrawn figure above the paper's caption.
 
 Names are the paper's: structural_periods[0] -> T1, sloshing_periods[0] -> Ts1, coupled_periods[0] ->
 Tc1, heave_period -> Tc0, heave_dry_period -> T0. An output with the same value in every sample is drawn as

@@ -141,3 +141,51 @@ def run_tool(tool, args, svg_dir=None):
         env["MATPLOTLIBRC"] = svg_dir
     return subprocess.run(["/usr/bin/python3", os.path.join("tools", tool)] + list(args), capture_output=True,
                           text=True, env=env)
+
+
+class Checks:
+    """The bookkeeping the picture tests share: `checks(ok, what)` prints ok/FAIL and remembers failures;
+    run() a command that must exit 0; png() a picture's size, ink, panels and edges; picture() a tool's
+    PNG and, with svg=PATH, the text of the same picture as SVG; exit_code() at the end."""
+
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, ok, what):
+        print(("ok   " if ok else "FAIL ") + what)
+        if not ok:
+            self.failures.append(what)
+
+    def run(self, cmd):
+        import os
+        import subprocess
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        last = r.stderr.strip().replace("\r", "\n").splitlines()[-1:] if r.returncode else []
+        self(r.returncode == 0, " ".join(os.path.basename(c) for c in cmd[:3]) + f" exits 0 {last}")
+        return r
+
+    def png(self, png, panels):
+        import os
+        bad = check(png, expected_panels=panels)
+        self(not bad, f"{os.path.basename(png)}: " + ("; ".join(bad) or f"{panels} panels, drawn"))
+        self(edge_blank(png), f"{os.path.basename(png)}: nothing cut off at the left or right edge")
+
+    def picture(self, tool, args, panels, svg=None):
+        """Runs tools/<tool> on args, checks the PNG it prints; returns (PNG path, SVG text pieces)."""
+        import os
+        r = run_tool(tool, args)
+        self(r.returncode == 0, f"{tool} {' '.join(os.path.basename(a) for a in args)} exits 0 "
+             f"{r.stderr.strip()[-300:]}")
+        png = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else None
+        if png:
+            self.png(png, panels)
+        text = []
+        if svg:
+            s = run_tool(tool, [args[0], "-o", svg] + list(args[1:]), svg_dir=os.path.dirname(svg))
+            self(s.returncode == 0, f"{tool} as SVG exits 0 {s.stderr.strip()[-200:]}")
+            text = svg_text(svg) if os.path.exists(svg) else []
+        return png, text
+
+    def exit_code(self):
+        print(f"{len(self.failures)} failure(s)")
+        return 1 if self.failures else 0

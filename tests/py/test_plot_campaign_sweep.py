@@ -19,7 +19,6 @@ the repo). Checks:
 """
 import csv
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -30,19 +29,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import png_check  # noqa: E402
 
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def run(cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    check(r.returncode == 0, " ".join(os.path.basename(c) for c in cmd[:3]) + f" exits 0 {r.stderr.strip()[-200:]}")
-    return r
+check = png_check.Checks()
+run = check.run
+png_ok = check.png
 
 
 def pictures(args, tmp):
@@ -51,12 +40,6 @@ def pictures(args, tmp):
     check(r.returncode == 0, f"plot_campaign.py {' '.join(os.path.basename(a) for a in args)} exits 0 "
           f"{r.stderr.strip()[-300:]}")
     return r.stdout.split()
-
-
-def png_ok(png, panels):
-    bad = png_check.check(png, expected_panels=panels)
-    check(not bad, f"{os.path.basename(png)}: " + ("; ".join(bad) or f"{panels} panels, drawn"))
-    check(png_check.edge_blank(png), f"{os.path.basename(png)}: nothing cut off at the edges")
 
 
 def svg(tool, args, path):
@@ -180,8 +163,7 @@ keep = ["structural_periods[0]"]
                    ("T0", "Tc0")]
         names = sum(1 for t in text if t == "T")
         check(names >= len(periods) + 3, f"sweep: {names - 3} curve names for {len(periods)} period columns")
-    print(f"{len(failures)} failure(s)")
-    return 1 if failures else 0
+    return check.exit_code()
 
 
 def campaign_svg(args, tmp):

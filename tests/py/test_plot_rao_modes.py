@@ -19,7 +19,6 @@ repo). Checks:
 """
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -30,35 +29,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import png_check  # noqa: E402
 
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def run(cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    check(r.returncode == 0, " ".join(os.path.basename(c) for c in cmd[:3]) + f" exits 0 {r.stderr.strip()[-200:]}")
-    return r
+check = png_check.Checks()
+run = check.run
 
 
 def tool(name, args, panels, svg=None):
-    r = png_check.run_tool(name, args)
-    check(r.returncode == 0, f"{name} {' '.join(os.path.basename(a) for a in args)} exits 0 {r.stderr.strip()[-300:]}")
-    png = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else None
-    if png:
-        bad = png_check.check(png, expected_panels=panels)
-        check(not bad, f"{os.path.basename(png)}: " + ("; ".join(bad) or f"{panels} panels, drawn"))
-        check(png_check.edge_blank(png), f"{os.path.basename(png)}: nothing cut off at the edges")
-    text = []
-    if svg:
-        s = png_check.run_tool(name, [args[0], "-o", svg] + list(args[1:]), svg_dir=os.path.dirname(svg))
-        check(s.returncode == 0, f"{name} as SVG exits 0")
-        text = png_check.svg_text(svg)
-    return png, text
+    return check.picture(name, args, panels, svg)
 
 
 def labels_do_not_overlap():
@@ -116,8 +92,7 @@ def main():
         dry = os.path.join(tmp, "imported-eigen.h5")
         run([binary, "eigen", model, "-o", dry])
         tool("plot_modes.py", [dry], 1)
-    print(f"{len(failures)} failure(s)")
-    return 1 if failures else 0
+    return check.exit_code()
 
 
 if __name__ == "__main__":

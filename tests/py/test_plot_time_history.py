@@ -30,36 +30,16 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import png_check  # noqa: E402
 
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
+check = png_check.Checks()
 
 
 def simulate(binary, scenario, out, *sets):
-    cmd = [binary, "simulate", scenario, "-o", out] + [x for s in sets for x in ("--set", s)]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    last = r.stderr.strip().replace("\r", "\n").splitlines()[-1:] if r.returncode else []
-    check(r.returncode == 0, f"simulate {scenario} {' '.join(sets)} exits 0 {last}")
+    check.run([binary, "simulate", scenario, "-o", out] + [x for s in sets for x in ("--set", s)])
 
 
 def picture(tool, args, expected_panels, svg=None):
-    """Runs the tool, checks its PNG; with svg also writes the SVG and returns its text pieces."""
-    r = png_check.run_tool(tool, args)
-    check(r.returncode == 0, f"{tool} {' '.join(args)} exits 0 ({r.stderr.strip()[-300:]})")
-    png = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else ""
-    if png:
-        bad = png_check.check(png, expected_panels=expected_panels)
-        check(not bad, f"{os.path.basename(png)}: " + ("; ".join(bad) or f"{expected_panels} panels, drawn"))
-        check(png_check.edge_blank(png), f"{os.path.basename(png)}: nothing runs off the left or right edge")
-    if svg is None:
-        return []
-    s = png_check.run_tool(tool, [args[0], "-o", svg] + list(args[1:]), svg_dir=os.path.dirname(svg))
-    check(s.returncode == 0, f"{tool} as SVG exits 0 ({s.stderr.strip()[-200:]})")
-    return png_check.svg_text(svg)
+    """The tool's PNG checked; with svg the text pieces of the same picture as SVG."""
+    return check.picture(tool, args, expected_panels, svg)[1]
 
 
 def main():
@@ -119,8 +99,7 @@ def main():
         check(any(want in x and "whole record" in x for x in text),
               f"the tip panel states the whole record's {want} mm")
         picture("plot_rao.py", [sea], 12)
-    print(f"{len(failures)} failure(s)")
-    return 1 if failures else 0
+    return check.exit_code()
 
 
 if __name__ == "__main__":
