@@ -146,7 +146,8 @@ def main():
     if not a.linear:
         ax.set_yscale("log")
         top = amp[inside].max() if inside.any() and amp[inside].max() > 0 else 1.0
-        ax.set_ylim(top * 1e-5, top * 3)
+        # Five decades; seven under a wave, whose forced response dwarfs the transient's eigenperiod peaks.
+        ax.set_ylim(top * (1e-7 if wave else 1e-5), top * 3)
     seen = set()
     for label, p, kind in shown:
         colour = KIND_COLOURS.get(kind, "0.5")
