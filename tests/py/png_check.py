@@ -1,6 +1,8 @@
 """What the picture tests read off a PNG, without the code that drew it: its size, whether anything is
 drawn, and the number of panels, counted as the dark rectangular frames (matplotlib's axes spines) in the
 image. Used by tests/py/test_plot_*.py; not a CTest test itself (no test_ prefix)."""
+import sys
+
 import matplotlib.image
 import numpy as np
 
@@ -128,19 +130,45 @@ def svg_text(path):
     return [t.strip().replace("\xa0", " ") for t in re.sub(r"<[^>]+>", "\n", s).split("\n") if t.strip()]
 
 
+class ToolRun:
+    """What a tool run gave: returncode, stdout, stderr (as subprocess.CompletedProcess names them)."""
+
+    def __init__(self, returncode, stdout, stderr):
+        self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
+
+
 def run_tool(tool, args, svg_dir=None):
-    """Runs tools/<tool> with /usr/bin/python3; with svg_dir the text of an SVG output stays text
-    (MATPLOTLIBRC pointing at a matplotlibrc with svg.fonttype: none, written into svg_dir). Returns the
-    CompletedProcess."""
+    """Runs tools/<tool> as `/usr/bin/python3 tools/<tool> ARGS` would, in this process (matplotlib is
+    imported once for all the pictures of a test, not once per picture); with svg_dir the text of an SVG
+    output stays text (svg.fonttype none). Returns a ToolRun."""
+    import contextlib
+    import io
     import os
-    import subprocess
-    env = dict(os.environ)
-    if svg_dir:
-        with open(os.path.join(svg_dir, "matplotlibrc"), "w") as f:
-            f.write("svg.fonttype: none\n")
-        env["MATPLOTLIBRC"] = svg_dir
-    return subprocess.run(["/usr/bin/python3", os.path.join("tools", tool)] + list(args), capture_output=True,
-                          text=True, env=env)
+    import runpy
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
+    if tools not in sys.path:
+        sys.path.insert(0, tools)
+    out, err = io.StringIO(), io.StringIO()
+    argv, code = sys.argv, 0
+    sys.argv = [tool] + list(args)
+    try:
+        with matplotlib.rc_context({"svg.fonttype": "none"} if svg_dir else {}), \
+                contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            runpy.run_path(os.path.join(tools, tool), run_name="__main__")
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+        if not isinstance(e.code, int) and e.code is not None:
+            err.write(str(e.code))
+    except Exception as e:  # a traceback is a failed run, reported by the test
+        code = 1
+        err.write(f"{type(e).__name__}: {e}")
+    finally:
+        sys.argv = argv
+        plt.close("all")
+    return ToolRun(code, out.getvalue(), err.getvalue())
 
 
 class Checks:

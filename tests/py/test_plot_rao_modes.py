@@ -72,7 +72,10 @@ def main():
         want = sum(1 for p in tc if lo <= p <= hi)
         got = sum(1 for i, t in enumerate(text) if t == "T" and i + 1 < len(text) and text[i + 1].startswith("c"))
         check(got >= 2 * want, f"rao: {got // 2} of the {want} coupled periods in the span labelled (two rows)")
-        png, text = tool("plot_rao.py", [rao, "--full"], 10, os.path.join(tmp, "full.svg"))
+        full = os.path.join(tmp, "full.svg")  # the SVG only: its panels are those of the PNG above
+        check(png_check.run_tool("plot_rao.py", [rao, "--full", "-o", full], svg_dir=tmp).returncode == 0,
+              "plot_rao.py --full exits 0")
+        text = png_check.svg_text(full) if os.path.exists(full) else []
         check("30" in text, "rao --full: the axis reaches 30 s (the grid's 31.4 s)")
         labels_do_not_overlap()
 
