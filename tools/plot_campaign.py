@@ -112,7 +112,7 @@ def constant(values):
 
 def histograms(a, c, prefix):
     m = len(c["yn"])
-    cols = min(3, m)
+    cols = 2 if m == 4 else min(3, m)  # 2 x 2 rather than 3 + 1
     rows = (m + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.4 * cols, 3.3 * rows + 0.4), dpi=120, squeeze=False)
     ok = c["ok"]
@@ -184,7 +184,7 @@ def scatter(c, prefix):
 
 def tornado(c, prefix):
     m, d = len(c["yn"]), len(c["xn"])
-    cols = min(3, m)
+    cols = 2 if m == 4 else min(3, m)  # 2 x 2 rather than 3 + 1
     rows = (m + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols + 1.0, (0.38 * d + 1.3) * rows + 0.5), dpi=120,
                              squeeze=False)
