@@ -63,7 +63,7 @@ def main():
     seen = set()
     ends = []
     for j, (name, _) in enumerate(head):
-        if j == 0 or name.endswith("_kind") or (name in ("T0", "Tc0") and not a.heave):
+        if j == 0 or name.endswith(("_kind", "_error")) or (name in ("T0", "Tc0") and not a.heave):
             continue
         y = [float(r[j]) for r in data]
         family = "heave" if name in ("T0", "Tc0") else "Tc" if name.startswith("Tc") else \
