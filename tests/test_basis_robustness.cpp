@@ -106,9 +106,14 @@ TEST_CASE("eigen: gravity 0 on the IEA-15 table gives finite periods in Hz, --st
   const auto r = cli_run::run("eigen", raw, {"--json"});
   INFO(r.out << r.err);
   REQUIRE(r.code == 0);
-  CHECK(r.out.find("null") == std::string::npos);  // no non-finite period, error or frequency
-  CHECK(r.out.find("\"structural_frequencies\"") != std::string::npos);
-  CHECK(r.out.find("\"structural_period_errors\"") != std::string::npos);
+  // no non-finite period, error or frequency (the heave entries are null: a clamped base does not heave)
+  for (const std::string key :
+       {"\"structural_periods\"", "\"structural_period_errors\"", "\"structural_frequencies\""}) {
+    const auto at = r.out.find(key);
+    REQUIRE(at != std::string::npos);
+    const std::string list = r.out.substr(at, r.out.find(']', at) - at);
+    CHECK(list.find("null") == std::string::npos);
+  }
   CHECK(r.out.find("merged into one element end") != std::string::npos);
   // One cubic element per station interval: the estimate exceeds 1e-3 on the higher modes; --strict is exit 1.
   const auto coarse = dir / "iea15-coarse.toml";

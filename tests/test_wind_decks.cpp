@@ -346,5 +346,5 @@ TEST_CASE("ElastoDyn tuners are warned in one line each, and the imported direct
   CHECK(e.out.find("\"direction\": \"side-side\"") != std::string::npos);
   const auto t = cli_run::run("eigen", dir / "tuned-fa.toml");
   REQUIRE(t.code == 0);
-  CHECK(t.out.find("\ndirection: fore-aft (tower.direction)\n") != std::string::npos);
+  CHECK(t.out.find("\n  direction: fore-aft (tower.direction)\n") != std::string::npos);
 }

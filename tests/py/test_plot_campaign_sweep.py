@@ -159,8 +159,8 @@ keep = ["structural_periods[0]"]
         check(any("logarithmic spacing" in t for t in text), "sweep: spacing read from the file")
         with open(out) as f:
             head = next(csv.reader(f))
-        periods = [h for h in head[1:] if not h.split(" [")[0].endswith("_kind") and h.split(" [")[0] not in
-                   ("T0", "Tc0")]
+        periods = [h for h in head[1:] if not h.split(" [")[0].endswith(("_kind", "_error")) and
+                   h.split(" [")[0] not in ("T0", "Tc0")]
         names = sum(1 for t in text if t == "T")
         check(names >= len(periods) + 3, f"sweep: {names - 3} curve names for {len(periods)} period columns")
     return check.exit_code()

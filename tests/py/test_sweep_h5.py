@@ -59,7 +59,8 @@ def main():
             if head[0] != "soil.shear_modulus [N/m^2]":
                 failures.append(f"first CSV column {head[0]!r}, expected the key with its unit")
             for name in head[1:]:
-                if not (name.endswith(" [s]") or name.endswith("_kind")):
+                # periods in s, kinds, and the estimated relative errors of the periods (issue 18) in 1
+                if not (name.endswith(" [s]") or name.endswith("_kind") or name.endswith("_error [1]")):
                     failures.append(f"CSV column {name!r} has no unit")
             if text(f["/parameter"].attrs.get("units", "")) != "N/m^2":
                 failures.append(f"/parameter units {f['/parameter'].attrs.get('units')!r}, expected N/m^2")
