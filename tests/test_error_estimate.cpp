@@ -6,11 +6,14 @@
 // coarse paper basis.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "eigen/EigenReport.hpp"
 #include "model/ModelFile.hpp"
+#include "output/Hdf5File.hpp"
+#include "support/CliRun.hpp"
 #include "support/ClosedFormBeams.hpp"
 #include "support/Iea15Tower.hpp"
 
@@ -107,4 +110,25 @@ TEST_CASE("error estimate: Draugen with a coarse paper basis against a converged
   for (int k = 0; k < 2; ++k)
     check_estimate("[8, 2, 2] Tc" + std::to_string(k + 1), coarse.coupled[std::size_t(k)].period,
                    coarse.errors.coupled[std::size_t(k)], coupled[std::size_t(k)].period, 3e-5);
+}
+
+TEST_CASE("error estimate: a campaign output structural_period_errors[k] holds the estimate",
+          "[error][campaign]") {
+  // The stepped rod with the paper's sets as a one-value grid campaign: the error column against the true
+  // error of the period column (closed form), the same factor-10 rule as above.
+  const auto dir = cli_run::work_dir("test_error_estimate");
+  std::ofstream(dir / "rod.toml") << beams::rod_toml("[discretisation]\nbasis = \"paper\"\n");
+  std::ofstream(dir / "rod-campaign.toml")
+      << "name = \"rod-errors\"\nmodel = \"rod.toml\"\n[sampling]\nmethod = \"grid\"\n"
+         "[[parameter]]\nkey = \"tower.segment[1].density\"\nfrom = 3000.0\nto = 3000.0\ncount = 1\n"
+         "[outputs]\nkeep = [\"structural_periods[0:2]\", \"structural_period_errors[0:2]\"]\n";
+  const auto out = dir / "rod-campaign.h5";
+  const auto r = cli_run::run("campaign", dir / "rod-campaign.toml", {"-o", out.string(), "-q"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const Eigen::MatrixXd v = Hdf5Reader(out.string()).read_matrix("/outputs/values");
+  REQUIRE(v.cols() == 4);
+  const auto exact = beams::rod_exact(2);
+  for (int k = 0; k < 2; ++k)
+    check_estimate("campaign T" + std::to_string(k + 1), v(0, k), v(0, 2 + k), exact[std::size_t(k)], 1e-9);
 }

@@ -206,9 +206,15 @@ std::vector<double> read_grid(const TomlReader& r, const std::string& p) {
   return v;
 }
 
-OutputColumn::Source period_source(const std::string& base, bool& indexed) {
+OutputColumn::Source period_source(const std::string& base, bool& indexed, bool& error) {
   using S = OutputColumn::Source;
   indexed = true;
+  error = true;  // the estimated errors of the periods (eigen/DiscretisationError.hpp)
+  if (base == "structural_period_errors") return S::StructuralPeriod;
+  if (base == "coupled_period_errors") return S::CoupledPeriod;
+  if (base == "sloshing_period_errors") return S::SloshingPeriod;
+  if (base == "heave_period_error") return indexed = false, S::HeavePeriod;
+  error = false;
   if (base == "structural_periods") return S::StructuralPeriod;
   if (base == "coupled_periods") return S::CoupledPeriod;
   if (base == "sloshing_periods") return S::SloshingPeriod;
@@ -225,7 +231,9 @@ void parse_output(const std::string& text, const std::string& label, const std::
   using S = OutputColumn::Source;
   const std::string allowed =
       "allowed: structural_periods[i], coupled_periods[i] or [a:b], sloshing_periods[i], heave_period, "
-      "heave_dry_period; with a scenario also max|min|mean|std|rms|absmax(CHANNEL) and verification/passed";
+      "heave_dry_period, their estimated errors structural_period_errors[i], coupled_period_errors[i], "
+      "sloshing_period_errors[i], heave_period_error; with a scenario also max|min|mean|std|rms|absmax(CHANNEL) "
+      "and verification/passed";
   auto bad = [&](const std::string& why) { return InputError(label, key, "\"" + text + "\"", why); };
   const auto paren = text.find('(');
   if (paren != std::string::npos) {
@@ -256,8 +264,8 @@ void parse_output(const std::string& text, const std::string& label, const std::
   }
   const auto br = text.find('[');
   const std::string base = text.substr(0, br);
-  bool indexed = false;
-  const S source = period_source(base, indexed);
+  bool indexed = false, error = false;
+  const S source = period_source(base, indexed, error);
   if (source == S::TimeStatistic) throw bad("unknown output; " + allowed);
   if (source == S::VerificationPassed && target != Target::Scenario)
     throw bad("verification/passed needs a scenario campaign (scenario = ...)");
@@ -282,7 +290,8 @@ void parse_output(const std::string& text, const std::string& label, const std::
     c.source = source;
     c.index = i;
     c.name = indexed ? fmt::format("{}[{}]", base, i) : base;
-    c.units = source == S::VerificationPassed ? "1" : "s";
+    c.units = source == S::VerificationPassed || error ? "1" : "s";
+    c.error = error;
     out.push_back(c);
   }
 }

@@ -44,6 +44,9 @@ struct OutputColumn {
   std::string channel;    // a time history of the simulate output, e.g. tip/displacement
   std::string name;       // e.g. coupled_periods[2], max(tip/displacement)
   std::string units;
+  /// The estimated relative discretisation error of the period named (structural_period_errors[i],
+  /// coupled_period_errors[i], sloshing_period_errors[i], heave_period_error: eigen/DiscretisationError.hpp).
+  bool error = false;
 };
 
 struct Campaign {

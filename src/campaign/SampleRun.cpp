@@ -5,10 +5,12 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <mutex>
 
 #include "core/Errors.hpp"
+#include "eigen/DiscretisationError.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
 #include "model/ModelKeys.hpp"
@@ -31,7 +33,10 @@ AnalysisOptions analysis_options(const Campaign& c) {
 }
 
 // The eigen outputs of one analysis; only the quantities asked for are computed.
-void eigen_outputs(const Campaign& c, const EigenAnalysis& an, std::vector<double>& out) {
+using DatabaseFor = std::function<std::shared_ptr<const HydroDatabase>(const Model&)>;
+
+void eigen_outputs(const Campaign& c, const EigenAnalysis& an, std::vector<double>& out,
+                   const DatabaseFor& database) {
   int ns = 0, nc = 0;
   bool heave = false;
   for (const auto& o : c.outputs) {
@@ -42,6 +47,17 @@ void eigen_outputs(const Campaign& c, const EigenAnalysis& an, std::vector<doubl
   const std::vector<Mode> structural = ns > 0 ? an.structural_modes(ns) : std::vector<Mode>{};
   const std::vector<Mode> coupled = nc > 0 ? an.coupled_modes(nc) : std::vector<Mode>{};
   const double heave_period = heave ? heave_eigen(an).period : kNaN;
+  // The estimated errors, when an output asks for one: a richer discretisation of the sample's model
+  // (eigen/DiscretisationError.hpp), its database shared like the sample's.
+  PeriodErrors errors;
+  if (std::any_of(c.outputs.begin(), c.outputs.end(), [](const OutputColumn& o) { return o.error; })) {
+    const Model rich = richer_discretisation(an.model());
+    const EigenAnalysis richer(rich, an.options(), database(rich));
+    errors = estimate_period_errors(an, structural, coupled, heave_period, richer);
+  }
+  auto error_of = [](const std::vector<double>& e, int k) {
+    return k < int(e.size()) ? e[std::size_t(k)] : kNaN;
+  };
   auto mode_period = [](const std::vector<Mode>& m, int k, const char* what) {
     if (k >= int(m.size()))
       throw InputError(
@@ -53,18 +69,20 @@ void eigen_outputs(const Campaign& c, const EigenAnalysis& an, std::vector<doubl
     switch (o.source) {
       case Source::StructuralPeriod:
         out[j] = mode_period(structural, o.index, "structural");
+        if (o.error) out[j] = error_of(errors.structural, o.index);
         break;
       case Source::CoupledPeriod:
         out[j] = mode_period(coupled, o.index, "coupled");
+        if (o.error) out[j] = error_of(errors.coupled, o.index);
         break;
       case Source::SloshingPeriod:
         if (o.index >= an.sloshing().count())
           throw InputError(fmt::format("sloshing period [{}] asked for, the model has {} sloshing modes",
                                        o.index, an.sloshing().count()));
-        out[j] = an.sloshing().period(o.index);
+        out[j] = o.error ? error_of(errors.sloshing, o.index) : an.sloshing().period(o.index);
         break;
       case Source::HeavePeriod:
-        out[j] = heave_period;
+        out[j] = o.error ? errors.heave : heave_period;
         break;
       case Source::HeaveDryPeriod:
         out[j] = an.heave_dry_period();
@@ -136,7 +154,7 @@ SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector
       const Model model = load_model_text(c.target_text, c.target_path, overrides);
       suspects = suspect_inputs(model);
       const EigenAnalysis an(model, analysis_options(c), database(model));
-      eigen_outputs(c, an, r.outputs);
+      eigen_outputs(c, an, r.outputs, database);
     } else {
       Scenario sc = load_scenario(c.target_path, overrides);
       suspects = suspect_inputs(sc.model);
@@ -150,7 +168,8 @@ SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector
             return o.source == Source::SloshingPeriod || o.source == Source::HeavePeriod ||
                    o.source == Source::HeaveDryPeriod;
           }))
-        eigen_outputs(c, EigenAnalysis(sc.model, analysis_options(c), database(sc.model)), r.outputs);
+        eigen_outputs(c, EigenAnalysis(sc.model, analysis_options(c), database(sc.model)), r.outputs,
+                      database);
     }
     r.ok = true;
   } catch (const std::exception& e) {
