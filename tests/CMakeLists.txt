@@ -62,5 +62,5 @@ add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_
 set_tests_properties(layering PROPERTIES LABELS quick)
 # The brief's "no source file above 700 lines", on src/.
 add_test(NAME file_sizes COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_file_sizes.py 700
-         ${CMAKE_SOURCE_DIR}/src)
+         ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
 set_tests_properties(file_sizes PROPERTIES LABELS quick)
