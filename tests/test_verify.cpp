@@ -156,7 +156,8 @@ void check_mode_against_direct(const std::string& file, int k) {
   const StoredMode m = stored(file, label);
   const double tf = frozen_period(file, label), tc = coupled_period(file, k);
   CAPTURE(file, label, m.kind, tf, tc, m.fft, m.pencil, m.bins);
-  CHECK(m.direct == tf);
+  // (verify's /verification/direct_period is a copy of /eigen/frozen_periods: comparing the two checked
+  // nothing, issue 25; a mode paired with the wrong direct period fails the pencil check below instead.)
   CHECK(m.passed == 1.0);
   CHECK(rel(m.pencil, tf) <= 1e-4);  // issue 5: high-resolution within 1e-4 of the frozen periods
   CHECK(rel(m.pencil, tc) <= 1e-3);  // issue 5: within 0.1 % of the coupled periods (58)

@@ -15,7 +15,9 @@ TEST_CASE("Wave response: base loads from the soil equal global equilibrium", "[
   // Conservation check: the soil reactions k2 W(0), k4 W'(0) (+ dashpots) against the balance of the wave
   // excitation, inertia (structure, contained liquid, A(omega), sloshing D^T beta), radiation damping and
   // gravity (the P-Delta terms of M_A) on the rigid translation xi_1 = 1 and the rigid rotation xi_2 = z/L.
-  // Tolerance 1e-6 (the issue's); measured 1.6e-11 (the LU solve of the complex system).
+  // Tolerance 1e-6 (the issue's); measured 1.6e-11 (the LU solve of the complex system). (The tip
+  // acceleration is checked against the integrated q'' of a time-domain run in tests/test_waves.cpp, not
+  // against -omega^2 tip, which is how FrequencyResponse computes it.)
   Model model = load_model(MONOTOWER_SOURCE_DIR "/models/draugen.toml");
   AnalysisOptions ao;
   ao.external = HydroLevel::Trefftz;
@@ -33,8 +35,6 @@ TEST_CASE("Wave response: base loads from the soil equal global equilibrium", "[
       CHECK(std::abs(r.base_shear(k) - r.base_shear_equilibrium(k)) < 1e-6 * std::abs(r.base_shear(k)));
       CHECK(std::abs(r.overturning_moment(k) - r.overturning_moment_equilibrium(k)) <
             1e-6 * std::abs(r.overturning_moment(k)));
-      CHECK(std::abs(r.tip_acceleration(k) + omega(k) * omega(k) * r.tip(k)) <
-            1e-12 * std::abs(r.tip_acceleration(k)));
     }
   }
 }

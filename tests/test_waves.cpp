@@ -203,7 +203,7 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer fu
   // (away from Tc1 = 4.2 s), modes down to 0.05 s (15 retained: the base loads of a truncated modal
   // model converge with the cut-off, README "Section loads in the time domain"). The steady state fitted
   // here, y = A cos wt + B sin wt + C over the whole periods of the last third, of the tip displacement
-  // and of /loads/base_shear and /loads/overturning_moment must equal a * H(omega) of `rao` within the
+  // and acceleration and of /loads/base_shear and /loads/overturning_moment must equal a * H(omega) of `rao` within the
   // tolerance of the strip test above (verify --waves: 0.5 %, 1 deg); what separates them is the
   // state-space fit of A, B and the modal truncation.
   const double period = 10.0, a = 2.5, w = 2 * kPi / period;  // H = 5 m in draugen-regular-wave.toml
@@ -229,6 +229,9 @@ TEST_CASE("Regular waves with the Trefftz excitation reproduce rao's transfer fu
   // CSV columns by name, "<channel>_re_<unit>", "<channel>_im_<unit>" (README "rao").
   for (const auto& [dataset, channel, unit] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"/tip/displacement", "tip", "m"},
+           // the integrated acceleration (the ODE's q'', SimulationOutput.cpp) against rao's -omega^2 H: an
+           // independent check of what test_wave_response once checked against its own definition (issue 25)
+           {"/tip/acceleration", "tip_acceleration", "m_s2"},
            {"/loads/base_shear", "base_shear", "N"},
            {"/loads/overturning_moment", "overturning_moment", "Nm"}}) {
     const std::complex<double> sim_h = fitted(dataset),
