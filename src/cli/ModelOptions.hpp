@@ -82,6 +82,14 @@ int naming_suspects(Run&& run, Suspects&& suspects) {
   }
 }
 
+/// The database of richer_discretisation(model) (DiscretisationError.hpp) for the error estimates: the
+/// cache as for the model (a --hydro file holds the model's own basis only), store_hydro after the run.
+inline OpenedHydro open_richer_hydro(const Model& richer, HydroLevel external, HydroLevel internal,
+                                     HydroSource source) {
+  source.file.clear();
+  return open_hydro(richer, external, internal, source);
+}
+
 struct ModelOptions {
   std::string path;
   std::vector<std::string> sets;
@@ -108,13 +116,9 @@ struct ModelOptions {
     const AnalysisOptions a = analysis();
     return open_hydro(model, a.external, a.internal, hydro);
   }
-  /// The database of richer_discretisation(model) (DiscretisationError.hpp) for the error estimates: the
-  /// cache as for the model (a --hydro file holds the model's own basis only), store_hydro after the run.
   OpenedHydro open_richer_hydro_for(const Model& richer) const {
     const AnalysisOptions a = analysis();
-    HydroSource source = hydro;
-    source.file.clear();
-    return open_hydro(richer, a.external, a.internal, source);
+    return open_richer_hydro(richer, a.external, a.internal, hydro);
   }
   /// The model with the --set overrides. Its warnings (an input outside its usual range, ModelKeys.hpp) go
   /// to stderr, or into `warnings` when given; the inputs a numerical failure would name are kept

@@ -54,10 +54,8 @@ int run_simulate(const SimulateArgs& a) {
   opt.external = hydro_level("--external", a.external);
   opt.internal = hydro_level("--internal", a.internal);
   const OpenedHydro hydro = open_hydro(sc.model, opt.external, opt.internal, a.hydro);
-  HydroSource richer_source = a.hydro;  // a --hydro file holds the model's own basis only
-  richer_source.file.clear();
   const OpenedHydro richer =
-      open_hydro(richer_discretisation(sc.model), opt.external, opt.internal, richer_source);
+      open_richer_hydro(richer_discretisation(sc.model), opt.external, opt.internal, a.hydro);
   naming_suspects(
       [&] { return simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true, richer.database), 0; },
       [&] { return suspect_inputs(sc.model); });

@@ -56,15 +56,10 @@ double matched_period(const EigenAnalysis& base, const EigenAnalysis& rich, cons
   const Eigen::VectorXd x = embed(base, rich, m, coupled, rich_index);
   Eigen::Index best = 0;
   if (x.size() == p.vectors.rows()) {
-    const Eigen::VectorXd Bx = B * x;
-    const double xx = x.dot(Bx);
-    double best_mac = -1;
-    for (Eigen::Index j = 0; j < p.values.size(); ++j) {
-      const auto v = p.vectors.col(j);
-      const double c = v.dot(Bx), vv = v.dot(B * v);
-      const double mac = xx > 0 && vv > 0 ? c * c / (xx * vv) : 0;
-      if (mac > best_mac) best_mac = mac, best = j;
-    }
+    // The richer vectors are B-orthonormal (SymmetricDefinite.hpp), so p^T B p = 1 and the MACs of all of
+    // them are the squares of one product V^T (B x), over the common factor x^T B x.
+    const Eigen::VectorXd c = p.vectors.transpose() * (B * x);
+    c.cwiseAbs2().maxCoeff(&best);
   } else {
     double best_gap = std::numeric_limits<double>::infinity();
     for (Eigen::Index j = 0; j < p.values.size(); ++j) {
