@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -26,8 +27,12 @@ const fs::path kData = fs::path(MONOTOWER_SOURCE_DIR) / "tests" / "data";
 
 // A copy of a deck folder in the build tree (the runner writes FILE.out/.err beside its input, which would
 // overwrite BModes' own .out in the source tree).
+// One copy per test case: CTest runs the cases as parallel processes, and a case that copied the folder
+// while another read the FILE.out it had just written beside its input made that one fail now and then.
 fs::path deck_copy(const std::string& folder) {
-  const fs::path to = cli_run::work_dir("test_wind_decks") / folder;
+  const std::string test = Catch::getResultCapture().getCurrentTestName();
+  const fs::path to = cli_run::work_dir("test_wind_decks") /
+                      ("case-" + std::to_string(std::hash<std::string>{}(test))) / folder;
   fs::create_directories(to);
   fs::copy(kData / folder, to, fs::copy_options::overwrite_existing | fs::copy_options::recursive);
   return to;
