@@ -40,6 +40,9 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
+# The manual (docs/): target `docs` and the CTests labelled `docs`.
+add_subdirectory(docs)
+
 # `cmake --install build --prefix DIR`: DIR/bin/monotower, the stage libraries in DIR/lib (RPATH
 # $ORIGIN/../lib), the tools and the shipped models and scenarios in DIR/share/monotower (the scenarios
 # name their models by relative path, ../models/, which the layout keeps).

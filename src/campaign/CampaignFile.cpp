@@ -17,6 +17,7 @@
 #include "model/ModelKeys.hpp"
 #include "model/TomlAccess.hpp"
 #include "scenario/Scenario.hpp"
+#include "scenario/ScenarioKeys.hpp"
 
 namespace monotower::campaign {
 namespace fs = std::filesystem;
@@ -67,17 +68,13 @@ std::string read_text(const std::string& path, const std::string& what) {
 }
 
 // The SI unit of a varied key: a model key's from the model's key table (ModelKeys.hpp; "model.KEY" in a
-// scenario campaign), the common scenario keys' here; "SI" otherwise.
+// scenario campaign), a scenario key's from the scenario's (ScenarioKeys.hpp); "SI" otherwise.
 std::string default_units(const std::string& key) {
   const std::string model_key = key.rfind("model.", 0) == 0 ? key.substr(6) : key;
   const std::string unit = model_key_unit(model_key);
   if (!unit.empty()) return unit;
-  static const std::map<std::string, std::string> scenario = {{"simulation.duration", "s"},
-                                                              {"simulation.sample_interval", "s"},
-                                                              {"damping.structural_ratio", "1"},
-                                                              {"initial.value", "SI"}};
-  const auto it = scenario.find(key);
-  return it == scenario.end() ? "SI" : it->second;
+  const std::string scenario_unit = scenario_key_unit(key);
+  return scenario_unit.empty() ? "SI" : scenario_unit;
 }
 
 double number_node(const toml::node& n, const std::string& label, const std::string& key) {

@@ -96,7 +96,7 @@ int run_export(const ExportArgs& a) {
 void register_export(CLI::App& app, std::vector<CommandRunner>& runners) {
   auto args = std::make_shared<ExportArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "export", "the hydrodynamic database as WAMIT .1/.3/.hst, BEMIO .h5 or Capytaine NetCDF (issue 22)");
+      "export", "the hydrodynamic database as WAMIT .1/.3/.hst, BEMIO .h5 or Capytaine NetCDF");
   args->model.add_to(cmd);
   args->grid.add_to(cmd, 10000, "number of frequencies (at most 10000)");
   cmd->add_option("--format", args->format, "wamit | bemio | capytaine")->required();

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli/CommandGuide.hpp"
 #include "cli/Commands.hpp"
 #include "core/Errors.hpp"
 #include "output/TemporaryFiles.hpp"
@@ -54,12 +55,14 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(MONOTOWER_VERSION));
   std::vector<CommandRunner> runners;
   register_commands(app, runners);
+  register_manual_tables(app, runners);
+  add_command_guides(app);              // every --help ends with an example and the manual page to read
   if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "a subcommand is required"
     std::string known;
     bool found = false;
     for (const CLI::App* c : app.get_subcommands([](CLI::App*) { return true; })) {
       found = found || c->get_name() == argv[1];
-      known += (known.empty() ? "" : ", ") + c->get_name();
+      if (!c->get_group().empty()) known += (known.empty() ? "" : ", ") + c->get_name();  // not hidden ones
     }
     if (!found) {
       std::cerr << "monotower: unknown command \"" << argv[1] << "\": use one of " << known

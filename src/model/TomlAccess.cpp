@@ -94,7 +94,7 @@ std::string unknown_key_rule(const std::string& key, const std::set<std::string>
                              const std::string& what) {
   const std::string near = nearest_key(key, schema);
   return "unknown key" + (near.empty() ? std::string() : ": did you mean " + near + "?") +
-         " (see README for " + what + ")";
+         " (see the manual's reference, docs/reference/, for " + what + ")";
 }
 
 void walk(const toml::table& t, const std::string& prefix, const std::set<std::string>& schema,

@@ -10,80 +10,11 @@
 #include "core/ValueText.hpp"
 #include "model/ModelKeys.hpp"
 #include "model/TomlAccess.hpp"
+#include "scenario/ScenarioKeys.hpp"
 #include "scenario/ScenarioLimits.hpp"
 
 namespace monotower {
 namespace {
-const std::set<std::string>& scenario_schema() {
-  static const std::set<std::string> keys = {
-      "name",
-      "model",
-      "model_overrides",
-      "initial",
-      "initial.kind",
-      "initial.value",
-      "initial.mode",
-      "load",
-      "load[]",
-      "load[].kind",
-      "load[].z",
-      "load[].direction",
-      "load[].start",
-      "load[].duration",
-      "load[].peak",
-      "load[].impulse",
-      "section_loads",
-      "section_loads.heights",
-      "simulation",
-      "simulation.duration",
-      "simulation.sample_interval",
-      "simulation.integrator",
-      "simulation.rtol",
-      "simulation.atol",
-      "simulation.max_step",
-      "simulation.radiation",
-      "simulation.frozen_omega",
-      "simulation.mode_cutoff_period",
-      "simulation.mode_count",
-      "simulation.kernel_omega_max",
-      "simulation.kernel_duration",
-      "simulation.kernel_frequencies",
-      "simulation.allow_kernel_truncation",
-      "damping",
-      "damping.structural_ratio",
-      "damping.soil_dashpots",
-      "damping.soil_model",
-      "output",
-      "output.file",
-      "output.csv",
-      "verify",
-      "verify.expect",
-      "verify.tolerance",
-      "verify.channel",
-      "waves",
-      "waves.kind",
-      "waves.excitation",
-      "waves.ramp",
-      "waves.height",
-      "waves.period",
-      "waves.phase",
-      "waves.spectrum",
-      "waves.hs",
-      "waves.tp",
-      "waves.gamma",
-      "waves.spectrum_omega",
-      "waves.spectrum_density",
-      "waves.seed",
-      "waves.synthesis",
-      "waves.components",
-      "waves.omega_max",
-      "waves.file",
-      "waves.dataset",
-      "waves.sample_rate",
-  };
-  return keys;
-}
-
 /// What initial.value is for each kind of release (README, "Time domain").
 std::string initial_value_meaning(InitialKind kind) {
   switch (kind) {
