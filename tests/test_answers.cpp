@@ -1,13 +1,15 @@
-// SUNDIALS-style answer files (issue 9, item 7): tests/answers/*.txt hold the figures README publishes for
-// the shipped models (eigenperiods, heave, the verify table and kernel checks of the main job), each with
-// the README snippet that prints it. For every file this test
+// SUNDIALS-style answer files (issue 9, item 7): tests/answers/*.txt hold the figures the manual publishes
+// for the shipped models (eigenperiods, heave, the verify table and kernel checks of the main job), each
+// with the snippet of the page that prints it. For every file this test
 //   1. runs the command of its `run:` line through the real executable (eigen --json; simulate to HDF5),
 //   2. compares every value with the fresh result: |computed - answer| <= max(1e-6 |answer|, half a unit
 //      of the answer's last printed digit) (README prints 4-7 significant figures; 1e-6 is the issue's
 //      tolerance where the printed digits allow it),
-//   3. checks that README.md contains the snippet verbatim and that the snippet holds the value,
-// so that README cannot drift from the code. These are REGRESSION checks of the printed figures (issue 25):
-// the answers are README's monotower columns, which the program printed; they catch README and the code
+//   3. checks that the page contains the snippet verbatim and that the snippet holds the value, the page
+//      being one of the file's `page:` lines (docs/verification/paper.md, ...) or, without them, README.md
+//      or any page under docs/,
+// so that the manual cannot drift from the code. These are REGRESSION checks of the printed figures (issue 25):
+// the answers are the manual's monotower columns, which the program printed; they catch the manual and the code
 // drifting apart, not a wrong result. The second case compares the answers that have an independent
 // source with that source directly (closed forms; the other figures' sources are the tests named in
 // README next to them).
@@ -40,7 +42,8 @@ struct Answer {
 };
 
 struct AnswerFile {
-  std::vector<std::string> run;  // command, then arguments
+  std::vector<std::string> run;    // command, then arguments
+  std::vector<std::string> pages;  // the pages that print the figures (relative to the source tree)
   std::vector<Answer> answers;
 };
 
@@ -53,6 +56,10 @@ AnswerFile read_answers(const fs::path& p) {
     if (line.rfind("run:", 0) == 0) {
       std::istringstream s(line.substr(4));
       for (std::string w; s >> w;) f.run.push_back(w);
+      continue;
+    }
+    if (line.rfind("page:", 0) == 0) {
+      f.pages.push_back(trim(line.substr(5)));
       continue;
     }
     // key | value | snippet (the snippet may hold '|': README tables)
@@ -112,6 +119,24 @@ double h5_number(const monotower::Hdf5Reader& f, const std::string& key) {
   return 0;
 }
 
+/// The text of the pages an answer file names, else of README.md and every page of the manual (docs/).
+std::string published_text(const fs::path& root, const AnswerFile& af) {
+  std::vector<fs::path> pages;
+  for (const std::string& p : af.pages) pages.push_back(root / p);
+  if (pages.empty()) {
+    pages.push_back(root / "README.md");
+    for (const auto& e : fs::recursive_directory_iterator(root / "docs"))
+      if (e.path().extension() == ".md") pages.push_back(e.path());
+  }
+  std::string text;
+  for (const fs::path& p : pages) {
+    INFO("page " << p.string());
+    REQUIRE(fs::exists(p));
+    text += cli_run::read_file(p) + "\n";
+  }
+  return text;
+}
+
 /// `monotower COMMAND FILE ARGS...` with stdout and stderr in `stem`.out/.err (not beside the input,
 /// which lies in the source tree).
 cli_run::Run run_in(const fs::path& stem, const std::string& command, const fs::path& file,
@@ -129,10 +154,9 @@ cli_run::Run run_in(const fs::path& stem, const std::string& command, const fs::
 
 }  // namespace
 
-TEST_CASE("answer files (regression): the figures README publishes are what the code computes today",
+TEST_CASE("answer files (regression): the figures the manual publishes are what the code computes today",
           "[answers]") {
   const fs::path root = MONOTOWER_SOURCE_DIR;
-  const std::string readme = cli_run::read_file(root / "README.md");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(root / "tests" / "answers"))
     if (e.path().extension() == ".txt") files.push_back(e.path());
@@ -142,6 +166,7 @@ TEST_CASE("answer files (regression): the figures README publishes are what the 
     DYNAMIC_SECTION(p.filename().string()) {
       const AnswerFile af = read_answers(p);
       REQUIRE(!af.answers.empty());
+      const std::string published = published_text(root, af);
       const fs::path input = root / af.run[1];
       std::vector<std::string> args(af.run.begin() + 2, af.run.end());
       const fs::path work = cli_run::work_dir("test_answers_files");
@@ -153,13 +178,13 @@ TEST_CASE("answer files (regression): the figures README publishes are what the 
       std::unique_ptr<monotower::Hdf5Reader> file;
       if (af.run[0] == "simulate") file = std::make_unique<monotower::Hdf5Reader>(h5.string());
       for (const Answer& a : af.answers) {
-        INFO(p.filename().string() << ": " << a.key << " = " << a.value << " (README: \"" << a.snippet
+        INFO(p.filename().string() << ": " << a.key << " = " << a.value << " (page: \"" << a.snippet
                                    << "\")");
         const double answer = std::stod(a.value);
         const double computed = file ? h5_number(*file, a.key) : json_number(r.out, a.key);
         const double tol = std::max(1e-6 * std::abs(answer), half_unit(a.value));
         CHECK(std::abs(computed - answer) <= tol);
-        CHECK(readme.find(a.snippet) != std::string::npos);
+        CHECK(published.find(a.snippet) != std::string::npos);
         CHECK(a.snippet.find(a.value) != std::string::npos);
       }
     }
