@@ -33,7 +33,7 @@ def sphinx(src, out):
         print("SKIP: the manual needs Debian's python3-sphinx, python3-myst-parser and furo "
               "(bash tools/setup.sh installs them); missing: " + ", ".join(missing))
         sys.exit(77)
-    r = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", src, out])
+    r = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-E", "-q", "-b", "html", src, out])
     if r.returncode != 0:
         fail("sphinx-build -W failed (warnings are errors)")
     print("docs built with no warnings: %s/index.html" % out)

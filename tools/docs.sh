@@ -11,6 +11,6 @@ for table in commands model-keys scenario-keys; do
   "$binary" manual-tables "$table" > "docs/reference/generated/$table.md.tmp"
   mv "docs/reference/generated/$table.md.tmp" "docs/reference/generated/$table.md"
 done
-/usr/bin/python3 -m sphinx -W --keep-going -q -b html docs "$out"
+/usr/bin/python3 -m sphinx -W --keep-going -E -q -b html docs "$out"
 /usr/bin/python3 tools/check_docs.py links "$out"
 echo "docs: $out/index.html"
