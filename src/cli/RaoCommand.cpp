@@ -215,7 +215,7 @@ int run_rao(const RaoArgs& a) {
     if (!a.heights.empty()) {
       f.write("/loads/heights", a.heights, "m", "z of the bending moments");
       f.write("/loads/bending_moment_real", r.bending_moment.real(), "N m/m",
-              "Re E I W''(z), count x heights (structural Ritz moment, README \"Section loads\")");
+              "Re E I W''(z), count x heights (structural Ritz moment, docs/theory/section-loads.md)");
       f.write("/loads/bending_moment_imag", r.bending_moment.imag(), "N m/m", "Im E I W''(z)");
       f.write("/loads/section_shear_real", r.section_shear.real(), "N/m",
               "Re shear by equilibrium of the part above z, count x heights (hydrodynamic rows of the "
@@ -300,7 +300,7 @@ void register_rao(CLI::App& app, std::vector<CommandRunner>& runners) {
       "of the part above (dry or wet heights; a wet one adds one radiation solve per frequency)");
   cmd->add_flag("--soil-dashpots", args->dashpots,
                 "add the soil's radiation damping: the foundation dashpots Im S(omega) / omega of the "
-                "Veletsos-Verbic impedance at each frequency (README \"Soil dashpots and foundation "
+                "Veletsos-Verbic impedance at each frequency (docs/theory/time-domain.md, \"Soil dashpots and foundation "
                 "impedances\"); elastic soil only");
   cmd->add_option("--sea-state", args->sea_state,
                   "response spectra and statistics in a sea: jonswap:hs=H,tp=T[,gamma=G] | "

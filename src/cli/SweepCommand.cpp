@@ -45,7 +45,7 @@ const ModelKey& swept_key(const std::string& param) {
     const std::string near = nearest_model_key(param);
     throw InputError("--param", param, "(not a model key)",
                      (near.empty() ? std::string("unknown key") : "unknown key: did you mean " + near + "?") +
-                         " (give a numeric key of the model file, README \"Model files\")");
+                         " (give a numeric key of the model file, docs/reference/model-keys.md)");
   }
   if (!k->unit[0])
     throw InputError("--param", param, "(not a number)",

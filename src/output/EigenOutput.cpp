@@ -181,7 +181,7 @@ void write_coupled_modes(Hdf5File& f, const EigenAnalysis& an, const std::vector
     }
   }
   f.write("/coupled/periods", periods, "s", "coupled structure-sloshing eigenperiods T_ck of (58)");
-  f.write_strings("/coupled/kinds", kinds, "structural | sloshing | mixed (README: classification rule)");
+  f.write_strings("/coupled/kinds", kinds, "structural | sloshing | mixed (classification: docs/verification/paper.md)");
   f.write("/coupled/sloshing_energy_share", share, "1", "kinetic-energy share of the sloshing modes");
   f.write("/coupled/z", z, "m", "vertical coordinate above the seabed of /coupled/mode_shapes");
   f.write("/coupled/mode_shapes", w, "m",
@@ -215,7 +215,7 @@ void write_eigen_periods(Hdf5File& f, const EigenReport& r) {
     for (const auto& m : r.coupled) tc.push_back(m.period), kinds.push_back(m.kind);
     f.write("/eigen/coupled_periods", tc, "s", "coupled structure-sloshing eigenperiods T_ck of (58)");
     f.write_strings("/eigen/coupled_kinds", kinds,
-                    "structural | sloshing | mixed (README: classification rule)");
+                    "structural | sloshing | mixed (classification: docs/verification/paper.md)");
   }
   f.write("/eigen/heave_dry_period", std::vector<double>{r.heave_dry_period}, "s",
           "dry heave period T0 of (40)");
