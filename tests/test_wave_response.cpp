@@ -1,43 +1,12 @@
-// The frequency-domain wave response (src/response/FrequencyResponse) and its base loads
-// (src/loads/BaseReactions): the soil reactions against the global equilibrium of every other load, and
-// the `rao` command's bad-input contract.
+// The `rao` command's bad-input contract. The frequency-domain wave response itself (tip, base shear,
+// overturning moment, section loads) is checked against an independent closed form in
+// tests/test_rigid_cylinder.cpp (a rigid cylinder on soil springs: hand-built M and K, the eigenfunction
+// A, B and MacCamy-Fuchs X), and its tip acceleration against a time-domain run in tests/test_waves.cpp.
+// (The global-equilibrium check that stood here re-evaluated rows xi_1, xi_2 of the system just solved, so
+// it could fail only with the LU solve: `rao` still prints that residual as a run-time diagnostic.)
 #include <catch2/catch.hpp>
-#include <cmath>
 
-#include "eigen/EigenAnalysis.hpp"
-#include "model/ModelFile.hpp"
-#include "response/FrequencyResponse.hpp"
 #include "support/CliRun.hpp"
-
-using namespace monotower;
-
-TEST_CASE("Wave response: base loads from the soil equal global equilibrium", "[waves][response][loads]") {
-  // Conservation check: the soil reactions k2 W(0), k4 W'(0) (+ dashpots) against the balance of the wave
-  // excitation, inertia (structure, contained liquid, A(omega), sloshing D^T beta), radiation damping and
-  // gravity (the P-Delta terms of M_A) on the rigid translation xi_1 = 1 and the rigid rotation xi_2 = z/L.
-  // Tolerance 1e-6 (the issue's); measured 1.6e-11 (the LU solve of the complex system). (The tip
-  // acceleration is checked against the integrated q'' of a time-domain run in tests/test_waves.cpp, not
-  // against -omega^2 tip, which is how FrequencyResponse computes it.)
-  Model model = load_model(MONOTOWER_SOURCE_DIR "/models/draugen.toml");
-  AnalysisOptions ao;
-  ao.external = HydroLevel::Trefftz;
-  ao.internal = HydroLevel::Trefftz;
-  const EigenAnalysis an(model, ao);
-  Eigen::VectorXd omega(6);
-  omega << 0.3, 0.8, 1.4, 1.6, 2.0, 2.8;
-  for (bool dashpots : {false, true}) {
-    ResponseOptions ro;
-    ro.soil_dashpots = dashpots;
-    const FrequencyResponse r = frequency_response(an, omega, ro);
-    REQUIRE(r.base_loads);
-    for (int k = 0; k < omega.size(); ++k) {
-      INFO("omega = " << omega(k) << ", dashpots " << dashpots);
-      CHECK(std::abs(r.base_shear(k) - r.base_shear_equilibrium(k)) < 1e-6 * std::abs(r.base_shear(k)));
-      CHECK(std::abs(r.overturning_moment(k) - r.overturning_moment_equilibrium(k)) <
-            1e-6 * std::abs(r.overturning_moment(k)));
-    }
-  }
-}
 
 TEST_CASE("rao: bad input", "[waves][response][cli]") {
   // a copy of the model in the build tree (check_bad_input writes FILE.out/.err beside it)

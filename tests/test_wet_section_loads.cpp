@@ -1,8 +1,12 @@
 // Section loads at wet heights (issue 11 item 2): the hydrodynamic rows of the section test fields
 // T_V = H(zeta - z), T_M = (zeta - z) H(zeta - z) (hydro/SectionHydro) and the equilibrium of the part above z
 // (loads/SectionLoads, wet_section_load_above), checked against
-//  - the soil reactions at z = 0 on wet, elastic-soil Draugen and the monopile (global equilibrium: there
-//    T_V = xi_1 and T_M = L xi_2 exactly);
+//  - (consistency, not independent evidence) the soil reactions at z = 0 on wet, elastic-soil Draugen and
+//    the monopile: there T_V = xi_1 and T_M = L xi_2 exactly, so the section route through SectionHydro
+//    must reproduce the basis rows it shares its quadrature with; this catches an index, sign or missing
+//    term of wet_section_load_above, not an error common to both routes. The independent check of the
+//    section loads along a wet tower is tests/test_rigid_cylinder.cpp (a closed form from MacCamy-Fuchs,
+//    the eigenfunction potential and rigid-body kinematics);
 //  - MacCamy-Fuchs on a bottom-mounted uniform cylinder: the wave-exciting shear and moment above z are the
 //    integrals of the force per height over zeta > z (closed forms);
 //  - an independent eigenfunction expansion (tests/reference/UniformCylinder) for the radiation part of a
@@ -42,7 +46,7 @@ double rel(cd a, cd b) { return std::abs(a - b) / std::abs(b); }
 }  // namespace
 
 TEST_CASE("Wet section loads: at the base they equal the soil reactions", "[loads][waves]") {
-  // Global equilibrium (the issue's 1e-6): V(0), M(0) by equilibrium of the whole tower, hydrodynamic rows
+  // Consistency of two routes (see the file comment; the 1e-6 asked): V(0), M(0) by equilibrium of the whole tower, hydrodynamic rows
   // included, against k2 W(0), k4 W'(0). With z = 0 the only height, the test fields are xi_1 and L xi_2 on
   // the very quadrature of the basis solve: measured <= 2.4e-12 (Draugen, the moment; 7.5e-14 the shear),
   // 2e-15 (monopile), the rounding of the complex LU solve. With further wet heights in the same solve
