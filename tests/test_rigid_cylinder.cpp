@@ -23,12 +23,16 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <fstream>
 
 #include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
+#include "output/Hdf5File.hpp"
 #include "reference/UniformCylinder.hpp"
 #include "response/FrequencyResponse.hpp"
+#include "support/CliRun.hpp"
 #include "support/CylinderModel.hpp"
+#include "support/SteadyState.hpp"
 
 using namespace monotower;
 using cd = std::complex<double>;
@@ -207,5 +211,69 @@ TEST_CASE("Rigid cylinder on springs in waves: section loads along the tower aga
       CHECK(rel(r.section_shear(k, hi), V) < 2e-6);
       CHECK(rel(r.section_moment(k, hi), M) < 2e-6);
     }
+  }
+}
+
+TEST_CASE("Rigid cylinder in a regular wave: the time-domain steady state against the closed form",
+          "[assembly][waves][timedomain][cli]") {
+  // `simulate` end to end (model file, Cummins time-domain model: M, K, A(inf), the retardation kernel's
+  // state-space fit, the Trefftz wave force, CVODE) on the rigid cylinder with constant base dashpots
+  // ([soil] base_stiffness = diag(k2, k4) of eq. (3), base_damping = diag(c11, c55), ~5 % of critical on
+  // both modes, so that the start-up transient has died out by the fitted window), T = 8 s (omega = 0.785,
+  // between the rocking 0.534 and the translation 15.8 rad/s), H = 2 m, no structural damping. The steady
+  // state y = Re{a z e^{-i omega t}} fitted over the last third (tests/support/SteadyState.hpp) against
+  // the closed form q = (K - omega^2 (M + A) - i omega (B + C))^{-1} X with the independent A, B, X.
+  // Measured: tip and overturning moment 5.6e-5 in amplitude, base shear 6.0e-4, all -0.013 deg; held at
+  // 5e-4 (tip, moment), 2e-3 (shear: the translation mode at 0.4 s, nearer the kernel fit's and the
+  // sampling's limits) and 0.1 deg, ten times tighter than verify --waves' 0.5 % and 1 deg.
+  const TwoDof s;
+  const double c11 = 1.2e7, c55 = 2.0e9, period = 8.0, w = 2 * kPi / period, amp = 1.0;
+  const auto n = [](double x) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", x);
+    return std::string(b);
+  };
+  std::string model = test_models::cylinder_toml(a, a, 0.4 * d, d, L);
+  model = cli_run::replaced(model, "youngs_modulus = 3.0e10", "youngs_modulus = 3.0e16");
+  model = cli_run::replaced(model, "shear_modulus = 5.0e8\npoisson_ratio = 0.3333333333333333\n",
+                            "base_stiffness = [[" + n(s.k2) + ", 0.0], [0.0, " + n(s.k4) + "]]\n" +
+                                "base_damping = [[" + n(c11) + ", 0.0], [0.0, " + n(c55) + "]]\n");
+  model = cli_run::replaced(model, "foundation_radius = " + n(a) + "\n", "");
+  model = cli_run::replaced(model, "[top_body]\nmass = 0.0\n",
+                            "[top_body]\nmass = " + n(Mp) + "\ncentre_of_gravity = " + n(zcp) +
+                                "\nradius_of_gyration = " + n(rg) + "\n");
+  model += "external_trefftz = 120\n";
+  const auto dir = cli_run::work_dir("rigid_cylinder_wave");
+  std::ofstream(dir / "cylinder.toml") << model;
+  std::ofstream(dir / "wave.toml") << "name = \"rigid-cylinder-wave\"\nmodel = \"cylinder.toml\"\n"
+                                   << "[waves]\nkind = \"regular\"\nheight = " << n(2 * amp)
+                                   << "\nperiod = " << n(period) << "\nramp = 60.0\n"
+                                   << "[simulation]\nduration = 600.0\nsample_interval = 0.05\n"
+                                   << "integrator = \"cvode-bdf\"\nrtol = 1e-8\nradiation = \"state-space\"\n"
+                                   << "[damping]\nstructural_ratio = 0.0\n"
+                                   << "[output]\nfile = \"" << (dir / "wave.h5").string() << "\"\n";
+  const cli_run::Run sim = cli_run::run("simulate", dir / "wave.toml");
+  INFO(sim.err);
+  REQUIRE(sim.code == 0);
+  const reference::UniformCylinder ref(a, d, rho_w, g);
+  const auto c = ref.coefficients(w, kModes);
+  const Eigen::Vector2cd X(ref.maccamy_fuchs_force(w, kModes[0]), ref.maccamy_fuchs_force(w, kModes[1]));
+  Eigen::Matrix2d C;
+  C << c11, 0.0, 0.0, c55;
+  const Eigen::Matrix2cd Z =
+      s.K.cast<cd>() - w * w * (s.M + c.added_mass).cast<cd>() - cd(0.0, w) * (c.damping + C).cast<cd>();
+  const Eigen::Vector2cd q = Z.partialPivLu().solve(X);
+  Hdf5Reader f((dir / "wave.h5").string());
+  const auto t = f.read("/time");
+  const double start = t.back() - period * std::floor(t.back() / 3 / period);
+  for (const auto& [dataset, expected] : std::vector<std::pair<std::string, cd>>{
+           {"/tip/displacement", q(0) + L * q(1)},
+           {"/loads/base_shear", (s.k2 - cd(0.0, w) * c11) * q(0)},
+           {"/loads/overturning_moment", (s.k4 - cd(0.0, w) * c55) * q(1)}}) {
+    const cd fitted = testing::steady_amplitude(t, f.read(dataset), w, start, amp);
+    INFO(dataset << ": fitted " << fitted << ", closed form " << expected);
+    CHECK(std::abs(std::abs(fitted) / std::abs(expected) - 1) <
+          (dataset == "/loads/base_shear" ? 2e-3 : 5e-4));
+    CHECK(std::abs(std::arg(fitted / expected)) * 180 / kPi < 0.1);
   }
 }
