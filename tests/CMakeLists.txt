@@ -17,7 +17,7 @@ endif()
 set(MONOTOWER_SLOW_TESTS test_answers test_bad_scenarios test_campaign test_external_trefftz
     test_basis_robustness test_error_estimate test_fem_radiation test_hermite_trefftz test_hydro_database
     test_import test_messages test_period_convergence test_radiation_coupling
-    test_reference_hydro test_stepped_towers test_structure test_timedomain test_verify test_waves
+    test_reference_hydro test_rigid_cylinder test_stepped_towers test_structure test_timedomain test_verify test_waves
     test_wet_section_history)
 set(MONOTOWER_TEST_CACHE ${CMAKE_BINARY_DIR}/test-hydro-cache)
 add_test(NAME hydro_cache_reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${MONOTOWER_TEST_CACHE})
