@@ -25,6 +25,5 @@ if(BUILD_TESTING)
   add_test(NAME docs_hdf5 COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/hdf5_reference.py
            $<TARGET_FILE:monotower> ${CMAKE_SOURCE_DIR}/docs/reference/generated/hdf5-datasets.md --check
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(docs_hdf5 PROPERTIES LABELS "docs;slow" TIMEOUT 300
-                       ENVIRONMENT "MONOTOWER_CACHE=${CMAKE_BINARY_DIR}/test-hydro-cache")
+  set_tests_properties(docs_hdf5 PROPERTIES LABELS "docs;slow" TIMEOUT 300)
 endif()

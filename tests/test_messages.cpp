@@ -147,7 +147,7 @@ TEST_CASE("messages: hydro --count 1 takes equal bounds, and the output line nam
                 {"--omega-from/--omega-to", "--count 1"});
 }
 
-TEST_CASE("messages: --help shows every default, and README shows those options as optional",
+TEST_CASE("messages: --help shows every default, and the manual shows those options as optional",
           "[messages][defaults]") {
   struct Case {
     std::string command;
@@ -158,7 +158,8 @@ TEST_CASE("messages: --help shows every default, and README shows those options 
       {"hydro", {"=0.1", "=6", "=60", "=output/hydro.h5"}},
       {"sweep", {"=10", "=output/sweep.csv", "=4"}},
   };
-  const std::string readme = read_file(source("README.md"));
+  // The synopses of the commands are in the manual's reference (docs/reference/outputs.md).
+  const std::string readme = read_file(source("docs/reference/outputs.md"));
   for (const auto& c : cases) {
     const auto r = run("help_" + c.command, {c.command, "--help"});
     INFO(c.command << " --help:\n" << r.out);
@@ -167,8 +168,8 @@ TEST_CASE("messages: --help shows every default, and README shows those options 
       INFO("expected default " << d);
       CHECK(has(r.out, d));
     }
-    // README's commands table: the row of the command shows --count and -o in brackets (optional).
-    const auto row = readme.find("| `monotower " + c.command + " MODEL");
+    // The command's synopsis shows --count and -o in brackets (optional).
+    const auto row = readme.find("`monotower " + c.command + " MODEL");
     REQUIRE(row != std::string::npos);
     const std::string line = readme.substr(row, readme.find('\n', row) - row);
     INFO(line.substr(0, 200));

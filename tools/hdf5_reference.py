@@ -77,7 +77,8 @@ def generate(binary):
     with tempfile.TemporaryDirectory() as tmp:
         with open(os.path.join(tmp, "tiny.toml"), "w") as f:
             f.write(CAMPAIGN.format(model=os.path.abspath("models/draugen.toml")))
-        env = dict(os.environ, MONOTOWER_CACHE=os.environ.get("MONOTOWER_CACHE", os.path.join(tmp, "cache")))
+        # A private, empty hydro cache: the database a file holds depends on what the cache held before.
+        env = dict(os.environ, MONOTOWER_CACHE=os.path.join(tmp, "cache"))
         for title, args, h5 in runs(tmp):
             r = subprocess.run([binary] + args, capture_output=True, text=True, env=env)
             if r.returncode not in (0, 1) or not os.path.exists(h5):
