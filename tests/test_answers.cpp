@@ -8,11 +8,11 @@
 //   3. checks that the page contains the snippet verbatim and that the snippet holds the value, the page
 //      being one of the file's `page:` lines (docs/verification/paper.md, ...) or, without them, README.md
 //      or any page under docs/,
-// so that the manual cannot drift from the code. These are REGRESSION checks of the printed figures (issue 25):
-// the answers are the manual's monotower columns, which the program printed; they catch the manual and the code
-// drifting apart, not a wrong result. The second case compares the answers that have an independent
+// so that the manual cannot drift from the code. These are REGRESSION checks of the printed figures
+// (issue 25): the answers are the manual's monotower columns, which the program printed; they catch the
+// manual and the code drifting apart, not a wrong result. The second case compares the answers that have an independent
 // source with that source directly (closed forms; the other figures' sources are the tests named in
-// README next to them).
+// the manual next to them).
 #include <sys/wait.h>
 
 #include <algorithm>

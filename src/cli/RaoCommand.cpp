@@ -298,10 +298,11 @@ void register_rao(CLI::App& app, std::vector<CommandRunner>& runners) {
       "--height", args->heights,
       "section loads at this height, m (repeatable): E I W''(z), and shear and moment by equilibrium "
       "of the part above (dry or wet heights; a wet one adds one radiation solve per frequency)");
-  cmd->add_flag("--soil-dashpots", args->dashpots,
-                "add the soil's radiation damping: the foundation dashpots Im S(omega) / omega of the "
-                "Veletsos-Verbic impedance at each frequency (docs/theory/time-domain.md, \"Soil dashpots and foundation "
-                "impedances\"); elastic soil only");
+  cmd->add_flag(
+      "--soil-dashpots", args->dashpots,
+      "add the soil's radiation damping: the foundation dashpots Im S(omega) / omega of the "
+      "Veletsos-Verbic impedance at each frequency (docs/theory/time-domain.md, \"Soil dashpots and "
+      "foundation impedances\"); elastic soil only");
   cmd->add_option("--sea-state", args->sea_state,
                   "response spectra and statistics in a sea: jonswap:hs=H,tp=T[,gamma=G] | "
                   "pierson-moskowitz:hs=H,tp=T");

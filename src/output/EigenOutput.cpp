@@ -181,7 +181,8 @@ void write_coupled_modes(Hdf5File& f, const EigenAnalysis& an, const std::vector
     }
   }
   f.write("/coupled/periods", periods, "s", "coupled structure-sloshing eigenperiods T_ck of (58)");
-  f.write_strings("/coupled/kinds", kinds, "structural | sloshing | mixed (classification: docs/verification/paper.md)");
+  f.write_strings("/coupled/kinds", kinds,
+                  "structural | sloshing | mixed (classification: docs/verification/paper.md)");
   f.write("/coupled/sloshing_energy_share", share, "1", "kinetic-energy share of the sloshing modes");
   f.write("/coupled/z", z, "m", "vertical coordinate above the seabed of /coupled/mode_shapes");
   f.write("/coupled/mode_shapes", w, "m",

@@ -174,9 +174,8 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
                                                                                   : "matched";
     f.write("/damping/soil_dashpots", std::vector<double>{td.dashpots[0], td.dashpots[1], td.dashpots[2]},
             "N s/m, N m s/rad, N s/m",
-            "c_x, c_r, c_z on the foundation (veletsos-verbic: c4 + c1 of the analog; docs/theory/time-domain.md, \"Soil "
-            "dashpots and "
-            "foundation impedances\")");
+            "c_x, c_r, c_z on the foundation (veletsos-verbic: c4 + c1 of the analog; "
+            "docs/theory/time-domain.md, \"Soil dashpots and foundation impedances\")");
     f.attribute("/damping/soil_dashpots", "soil_model", soil_model);
     f.write(
         "/damping/soil_damping_ratio_estimate", td.soil_damping_ratios, "1",
