@@ -10,9 +10,9 @@
 //      or any page under docs/,
 // so that the manual cannot drift from the code. These are REGRESSION checks of the printed figures
 // (issue 25): the answers are the manual's monotower columns, which the program printed; they catch the
-// manual and the code drifting apart, not a wrong result. The second case compares the answers that have an independent
-// source with that source directly (closed forms; the other figures' sources are the tests named in
-// the manual next to them).
+// manual and the code drifting apart, not a wrong result. The second case compares the answers that have
+// an independent source with that source directly (closed forms; the other figures' sources are the tests
+// named in the manual next to them).
 #include <sys/wait.h>
 
 #include <algorithm>
