@@ -30,4 +30,10 @@ for c in scenarios/campaigns/fig*.toml; do
   "$bin" campaign "$c" -j 2 -q -o "output/$(basename "$c" .toml).h5"
 done
 $py tools/plot_campaign.py output/fig*.h5 --sheet "$fig/paper-figures-8-13.png"
+# The verification report: MacCamy-Fuchs, and the basis convergence (its tables are a page of the manual).
+$py tools/plot_verification.py maccamy-fuchs "$bin" -o "$fig/verification-maccamy-fuchs.png"
+tables=docs/verification/convergence-basis-tables.md
+[ "$fig" = docs/figures ] || tables="$fig/convergence-basis-tables.md"
+$py tools/convergence_basis.py "$bin" > "$tables.tmp" && mv "$tables.tmp" "$tables"
+$py tools/plot_verification.py convergence "$tables" -o "$fig/verification-basis-convergence.png"
 echo "figures: $(ls "$fig"/*.png | wc -l) files in $fig"
