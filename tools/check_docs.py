@@ -6,7 +6,8 @@
   check_docs.py tables BINARY ROOT   docs/reference/generated/ is what `BINARY manual-tables` prints today,
                                      and the reference pages include it (so every command, option, model key
                                      and scenario key the code accepts is in the reference)
-  check_docs.py help BINARY ROOT     every command's --help ends with an example and a manual page that exists
+  check_docs.py help BINARY ROOT     every command's --help ends with an example and a manual page that exists,
+                                     and README's command list names every command
   check_docs.py pages ROOT           README <= 250 lines; no page speaks of issues or sessions
 """
 import html.parser
@@ -136,7 +137,13 @@ def help_(binary, root):
             fail("%s --help: the line before last is not an example: %r (src/cli/CommandGuide.cpp)" % (name, example))
         if not manual.startswith("Manual: docs/") or not os.path.exists(os.path.join(root, manual[8:])):
             fail("%s --help: %r is not a page of the manual" % (name, manual))
-    print("%d commands: every --help ends with an example and an existing manual page" % len(paths))
+    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
+        readme = f.read()
+    missing = sorted({p.split()[0] for p in paths if p} - set(re.findall(r"`monotower ([a-z-]+)", readme)))
+    if missing:
+        fail("README's command list lacks: " + ", ".join(missing))
+    print("%d commands: every --help ends with an example and an existing manual page; README lists each"
+          % len(paths))
 
 
 def pages(root):
