@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/Constants.hpp"
+#include "core/Fnv1a.hpp"
 
 namespace monotower::campaign {
 
@@ -69,13 +70,6 @@ double inverse_normal_cdf(double p) {
   return x - u / (1 + x * u / 2);
 }
 
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+std::uint64_t fnv1a64(const std::string& text) { return monotower::fnv1a64(text); }
 
 }  // namespace monotower::campaign

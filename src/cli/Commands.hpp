@@ -46,10 +46,14 @@ int run_fitting_checks(const std::string& file);
 /// analysis: the hydro levels (and whether the sigma^2 iterations read the database's panels);
 /// hydro: the model's frequency-domain database (nullptr: computed for this run, not persisted);
 /// richer_hydro: the database of richer_discretisation(model): the file then holds the estimated errors of
-/// its coupled periods, /eigen/coupled_period_errors (nullptr: not estimated).
+/// its coupled periods, /eigen/coupled_period_errors (nullptr: not estimated); fits: where the
+/// state-space fits of the radiation kernel are kept between runs (nullptr: fitted every run; campaigns
+/// pass none, as every sample has kernels of its own).
+class FitStore;
 void simulate_scenario(const Scenario& scenario, const AnalysisOptions& analysis,
                        std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report,
-                       std::shared_ptr<const HydroDatabase> richer_hydro = nullptr);
+                       std::shared_ptr<const HydroDatabase> richer_hydro = nullptr,
+                       const FitStore* fits = nullptr);
 
 inline void register_commands(CLI::App& app, std::vector<CommandRunner>& runners) {
   register_eigen(app, runners);

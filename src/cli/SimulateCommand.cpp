@@ -13,6 +13,7 @@
 #include "eigen/DiscretisationError.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
+#include "output/FitStoreFile.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/HydroCache.hpp"
 #include "output/LoadsOutput.hpp"
@@ -56,8 +57,14 @@ int run_simulate(const SimulateArgs& a) {
   const OpenedHydro hydro = open_hydro(sc.model, opt.external, opt.internal, a.hydro);
   const OpenedHydro richer =
       open_richer_hydro(richer_discretisation(sc.model), opt.external, opt.internal, a.hydro);
+  // The kernel's state-space fits beside the database's cache entries (not with --no-cache).
+  const std::string cache_dir = a.hydro.no_cache ? "" : hydro_cache_directory();
+  const FitStoreFile fit_store(cache_dir);
+  const FitStore* fits = cache_dir.empty() ? nullptr : &fit_store;
   naming_suspects(
-      [&] { return simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true, richer.database), 0; },
+      [&] {
+        return simulate_scenario(sc, opt, hydro.database, a.csv || sc.csv, true, richer.database, fits), 0;
+      },
       [&] { return suspect_inputs(sc.model); });
   store_hydro(hydro);  // the kernel's B(omega) included
   store_hydro(richer);
@@ -69,7 +76,7 @@ int run_simulate(const SimulateArgs& a) {
 
 void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
                        std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report,
-                       std::shared_ptr<const HydroDatabase> richer_hydro) {
+                       std::shared_ptr<const HydroDatabase> richer_hydro, const FitStore* fits) {
   // [waves]: every check before the heavy work (waves/WaveHistory).
   const waves::WavePlan wave_plan =
       waves::plan_waves(sc.waves, sc.model, name_of(sc.simulation.radiation, kRadiationNames),
@@ -78,7 +85,7 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   EigenAnalysis an(sc.model, opt, std::move(hydro));
   if (sc.waves.kind != WaveKind::None && sc.waves.excitation == WaveExcitationKind::Trefftz)
     an.hydro().require_excitation(sc.source_file, "waves.excitation");
-  TimeDomainModel td = build_time_domain(an, sc);
+  TimeDomainModel td = build_time_domain(an, sc, fits);
   const int reported_modes = std::min(td.modes, 12);
   std::vector<Mode> coupled = an.coupled_modes(reported_modes);
   std::vector<double> coupled_errors;  // DiscretisationError.hpp

@@ -1,6 +1,8 @@
 #include "core/Quadrature.hpp"
 
 #include <cmath>
+#include <map>
+#include <mutex>
 
 namespace monotower {
 
@@ -10,7 +12,8 @@ double QuadratureRule::integrate(const std::function<double(double)>& f) const {
   return s;
 }
 
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+namespace {
+void compute_gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   x.assign(static_cast<std::size_t>(n), 0.0);
   w.assign(static_cast<std::size_t>(n), 0.0);
   const double pi = 3.14159265358979323846;
@@ -42,6 +45,25 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
     w[static_cast<std::size_t>(i)] = w[static_cast<std::size_t>(n - 1 - i)] = 2 / ((1 - z * z) * dp * dp);
   }
 }
+}  // namespace
+
+// The rules are computed once per n and kept (the structural and hydrodynamic assemblies ask for the same
+// few n thousands of times: composite rules over every sub-interval, N(z) at every node); the cached
+// rule is the computed one, bit for bit.
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  static std::mutex lock;
+  static std::map<int, std::pair<std::vector<double>, std::vector<double>>> rules;
+  {
+    std::lock_guard<std::mutex> g(lock);
+    if (auto it = rules.find(n); it != rules.end()) {
+      x = it->second.first, w = it->second.second;
+      return;
+    }
+  }
+  compute_gauss_legendre(n, x, w);
+  std::lock_guard<std::mutex> g(lock);
+  rules.emplace(n, std::make_pair(x, w));
+}
 
 QuadratureRule composite_gauss(double a, double b, const std::vector<double>& breakpoints,
                                int points_per_piece, double max_piece) {
@@ -53,6 +75,8 @@ QuadratureRule composite_gauss(double a, double b, const std::vector<double>& br
   cuts.push_back(b);
   std::vector<double> x, w;
   gauss_legendre(points_per_piece, x, w);
+  q.nodes.reserve(x.size() * (cuts.size() - 1));
+  q.weights.reserve(x.size() * (cuts.size() - 1));
   for (std::size_t i = 1; i < cuts.size(); ++i) {
     const double len = cuts[i] - cuts[i - 1];
     const int sub = std::max(1, static_cast<int>(std::ceil(len / max_piece - 1e-9)));

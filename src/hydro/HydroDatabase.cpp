@@ -376,14 +376,15 @@ std::vector<HydroSample> HydroDatabase::exact_samples() const {
 void HydroDatabase::add(const std::vector<HydroPanel>& given, const std::vector<HydroSample>& samples) {
   std::map<int, std::vector<HydroPanel>> by;
   std::vector<HydroPanel> panels = given;
-  for (auto& p : panels) p.phase = limits_.excitation_phase;
-  for (const auto& p : panels) {
+  for (auto& p : panels) {
+    p.phase = limits_.excitation_phase;
     const int n = static_cast<int>(p.nodes.size());
     if (n < 3 || ((n - 1) & (n - 2)) != 0 || !(p.hi > p.lo))
       throw InputError(
           fmt::format("hydro database: a panel [{}, {}] rad/s with {} nodes; need 2^k + 1 nodes, lo < hi",
                       p.lo, p.hi, n));
-    by[octave_of(0.5 * (p.lo + p.hi))].push_back(p);
+    const int o = octave_of(0.5 * (p.lo + p.hi));
+    by[o].push_back(std::move(p));  // the copy above is the one copy of the samples
   }
   std::lock_guard<std::mutex> lock(mutex_);
   for (auto& kv : by) {

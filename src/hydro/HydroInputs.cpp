@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "core/Fnv1a.hpp"
+
 namespace monotower {
 namespace {
 std::string num(double x) { return fmt::format("{:.17g}", x); }
@@ -77,14 +79,7 @@ std::string canonical_hydro_inputs(const Model& m, const TowerGeometry& geometry
   return s;
 }
 
-std::string hydro_content_key(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 offset basis
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;  // FNV prime
-  }
-  return fmt::format("{:016x}", h);
-}
+std::string hydro_content_key(const std::string& text) { return fmt::format("{:016x}", fnv1a64(text)); }
 
 std::string first_hydro_difference(const std::string& found, const std::string& expected) {
   const auto a = lines_of(found), b = lines_of(expected);

@@ -19,11 +19,26 @@ Eigen::RowVectorXd flat(const Eigen::MatrixXd& m) {
     for (Eigen::Index j = 0; j < m.cols(); ++j) r(i * m.cols() + j) = m(i, j);
   return r;
 }
-Eigen::MatrixXd unflat(const Eigen::MatrixXd& rows, Eigen::Index k, Eigen::Index q) {
-  Eigen::MatrixXd m(q, q);
-  for (Eigen::Index i = 0; i < q; ++i)
-    for (Eigen::Index j = 0; j < q; ++j) m(i, j) = rows(k, i * q + j);
-  return m;
+/// A table of rows as stored (C order: row k holds columns k * cols ..), read without a transposed copy:
+/// the database's largest datasets are read once per run.
+struct RowTable {
+  std::vector<double> data;
+  std::size_t rows = 0, cols = 0;
+  const double* row(std::size_t k) const { return data.data() + k * cols; }
+};
+RowTable read_rows_of(const Hdf5Reader& r, const std::string& path, const std::string& name) {
+  RowTable t;
+  std::vector<std::size_t> dims;
+  t.data = r.read_array(name, dims);
+  t.rows = dims.empty() ? 1 : dims[0];
+  t.cols = dims.size() < 2 ? 1 : dims[1];
+  if (dims.size() > 2) throw InputError(path, name, "rank " + std::to_string(dims.size()), "a 2-D dataset");
+  return t;
+}
+/// Row k of a (count x q^2) table as the q x q matrix it flattens row by row.
+Eigen::MatrixXd unflat(const RowTable& rows, std::size_t k, Eigen::Index q) {
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.row(k),
+                                                                                                  q, q);
 }
 }  // namespace
 
@@ -167,14 +182,14 @@ std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, cons
     const std::vector<double> omega = r.read("/database/omega");
     const std::vector<double> a33 = r.read("/database/heave_added_mass"),
                               b33 = r.read("/database/heave_damping");
-    Eigen::MatrixXd A, B, Xre, Xim, X3;
+    RowTable A, B, Xre, Xim, X3;
     if (!omega.empty()) {
-      A = r.read_matrix("/database/added_mass");
-      B = r.read_matrix("/database/damping");
+      A = read_rows_of(r, path, "/database/added_mass");
+      B = read_rows_of(r, path, "/database/damping");
       if (L.excitation) {
-        Xre = r.read_matrix("/database/excitation_real");
-        Xim = r.read_matrix("/database/excitation_imag");
-        X3 = r.read_matrix("/database/heave_excitation");
+        Xre = read_rows_of(r, path, "/database/excitation_real");
+        Xim = read_rows_of(r, path, "/database/excitation_imag");
+        X3 = read_rows_of(r, path, "/database/heave_excitation");
       }
     }
     const std::size_t P = lohi.size() ? static_cast<std::size_t>(lohi.rows()) : 0;
@@ -185,29 +200,26 @@ std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, cons
       in_panels += static_cast<std::size_t>(n);
     }
     if (omega.size() < in_panels || a33.size() != omega.size() || b33.size() != omega.size() ||
-        (omega.size() && (A.rows() != static_cast<Eigen::Index>(omega.size()) || A.cols() != q * q ||
-                          B.rows() != A.rows() || B.cols() != A.cols())) ||
+        (omega.size() &&
+         (A.rows != omega.size() || A.cols != std::size_t(q * q) || B.rows != A.rows || B.cols != A.cols)) ||
         (omega.size() && L.excitation &&
-         (Xre.rows() != A.rows() || Xre.cols() != q || Xim.rows() != A.rows() || Xim.cols() != q ||
-          X3.rows() != A.rows() || X3.cols() != 2)))
+         (Xre.rows != A.rows || Xre.cols != std::size_t(q) || Xim.rows != A.rows ||
+          Xim.cols != std::size_t(q) || X3.rows != A.rows || X3.cols != 2)))
       throw InputError(path, "/database", "inconsistent dataset sizes",
                        "a file written by `monotower hydro`");
     auto sample = [&](std::size_t k) {
       HydroSample s;
       s.omega = omega[k];
-      if (q > 0 && !std::isnan(A(static_cast<Eigen::Index>(k), 0))) {  // NaN: only heave was solved
-        s.A = unflat(A, static_cast<Eigen::Index>(k), q);
-        s.B = unflat(B, static_cast<Eigen::Index>(k), q);
+      if (q > 0 && !std::isnan(A.row(k)[0])) {  // NaN: only heave was solved
+        s.A = unflat(A, k, q);
+        s.B = unflat(B, k, q);
         if (L.excitation) {
-          const auto i = static_cast<Eigen::Index>(k);
           s.X.resize(q);
-          s.X.real() = Xre.row(i).transpose();
-          s.X.imag() = Xim.row(i).transpose();
+          s.X.real() = Eigen::Map<const Eigen::VectorXd>(Xre.row(k), q);
+          s.X.imag() = Eigen::Map<const Eigen::VectorXd>(Xim.row(k), q);
         }
       }
-      if (L.excitation) {
-        s.x3 = {X3(static_cast<Eigen::Index>(k), 0), X3(static_cast<Eigen::Index>(k), 1)};
-      }
+      if (L.excitation) s.x3 = {X3.row(k)[0], X3.row(k)[1]};
       s.a33 = a33[k];
       s.b33 = b33[k];
       return s;
@@ -218,6 +230,7 @@ std::shared_ptr<HydroDatabase> read_hydro_database(const std::string& path, cons
       panels[i].lo = lohi(static_cast<Eigen::Index>(i), 0);
       panels[i].hi = lohi(static_cast<Eigen::Index>(i), 1);
       const auto n = static_cast<std::size_t>(lohi(static_cast<Eigen::Index>(i), 2));
+      panels[i].nodes.reserve(n);
       for (std::size_t j = 0; j < n; ++j) panels[i].nodes.push_back(sample(k++));
     }
     std::vector<HydroSample> exact;

@@ -12,6 +12,7 @@
 #include "core/IndependentJobs.hpp"
 #include "core/SymmetricPart.hpp"
 #include "scenario/ScenarioLimits.hpp"
+#include "timedomain/FitStore.hpp"
 
 namespace monotower {
 namespace {
@@ -168,7 +169,8 @@ BlockKernel block_kernel(const std::string& name, const std::function<Eigen::Mat
   }
 }
 
-void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int n, TimeDomainModel& td) {
+void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int n, TimeDomainModel& td,
+                        const FitStore* store) {
   for (const auto& b : blocks) td.kernel_checks.push_back(b.check);
   td.kernel = std::make_shared<RetardationKernel>(merge_blocks(blocks, n));
   if (kind == RadiationKind::Convolution) {
@@ -189,7 +191,7 @@ void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int
   for (const auto& b : blocks) {
     fo.check_omega.clear();  // passivity grid: [0, 2 omega_max of the block's B(omega)]
     for (int i = 0; i <= 4000; ++i) fo.check_omega.push_back(2 * b.check.omega_max * i / 4000);
-    fits.push_back(fit_state_space(*b.kernel, fo));
+    fits.push_back(fit_state_space(*b.kernel, fo, store));
     const double shift = std::max(0.0, -fits.back().min_damping_eig);
     const Eigen::Index mb = b.kernel->dim();
     const Eigen::MatrixXd Pb = td.system.radiation.P.middleRows(at, mb);

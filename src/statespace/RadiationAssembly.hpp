@@ -32,6 +32,9 @@ BlockKernel block_kernel(const std::string& name, const std::function<Eigen::Mat
 
 /// The kernel (convolution) or its fitted state space (state-space) for the blocks, into td.system
 /// (radiation, P, C for the passivity shift), td.kernel, td.fit, td.passivity_shift, td.kernel_checks.
-void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int n, TimeDomainModel& td);
+/// The fits go through `fits` when given (timedomain/FitStore: a stored fit is the same bits).
+class FitStore;
+void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int n, TimeDomainModel& td,
+                        const FitStore* fits = nullptr);
 
 }  // namespace monotower

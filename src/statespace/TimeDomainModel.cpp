@@ -72,7 +72,8 @@ void integrated_matrices(const EigenAnalysis& an, const Scenario& sc, const Reta
 
 /// Radiation kernel K_r(t) = (2/pi) int B(omega) cos(omega t) d omega projected on the retained modes
 /// (horizontal block) and heave, each block with its own frequency grid and checks.
-void radiation_memory(const EigenAnalysis& an, const Scenario& sc, TimeDomainModel& td) {
+void radiation_memory(const EigenAnalysis& an, const Scenario& sc, TimeDomainModel& td,
+                      const FitStore* fits) {
   const RadiationKind radiation = sc.simulation.radiation;
   const bool with_kernel =
       (radiation == RadiationKind::Convolution || radiation == RadiationKind::StateSpace) &&
@@ -97,7 +98,7 @@ void radiation_memory(const EigenAnalysis& an, const Scenario& sc, TimeDomainMod
         sc));
   td.system.radiation.P = Eigen::MatrixXd::Identity(n, n);
   td.system.radiation.P.topLeftCorner(keep, keep) = td.mode_scale.cwiseInverse().asDiagonal();
-  assemble_radiation(std::move(blocks), radiation, n, td);
+  assemble_radiation(std::move(blocks), radiation, n, td, fits);
 }
 
 /// The output rows over the DOFs: y = row . q.
@@ -131,7 +132,7 @@ void output_rows(const EigenAnalysis& an, TimeDomainModel& td) {
 
 }  // namespace
 
-TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
+TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc, const FitStore* fits) {
   const auto& sim = sc.simulation;
   const auto& model = an.model();
   TimeDomainModel td;
@@ -156,7 +157,7 @@ TimeDomainModel build_time_domain(const EigenAnalysis& an, const Scenario& sc) {
   td.heave = model.soil.heaves() && (heave_excited(sc, model) || sc.waves.kind != WaveKind::None);
 
   integrated_matrices(an, sc, rm, td);
-  radiation_memory(an, sc, td);
+  radiation_memory(an, sc, td, fits);
   output_rows(an, td);
   assemble_soil_dashpots(sc, td);
   const BaseMatrix& cb = model.soil.base.damping;  // [soil] base_damping: constant, always applied

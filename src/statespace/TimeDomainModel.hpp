@@ -75,6 +75,9 @@ struct TimeDomainModel {
 };
 
 /// Throws InputError for an unsupported setting, NumericalError when the kernel fails its checks.
-TimeDomainModel build_time_domain(const EigenAnalysis& analysis, const Scenario& scenario);
+/// `fits` (optional) keeps the state-space fits between runs (timedomain/FitStore).
+class FitStore;
+TimeDomainModel build_time_domain(const EigenAnalysis& analysis, const Scenario& scenario,
+                                  const FitStore* fits = nullptr);
 
 }  // namespace monotower
