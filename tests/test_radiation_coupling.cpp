@@ -171,8 +171,10 @@ TEST_CASE("a pinned atol that rules the error is named by the warning and the de
     const IntegratorSettings set = integrator_settings(sim, r.td);
     const IntegrationResult res = integrate(r.td.system, r.td.q0, r.td.v0, set);
     REQUIRE(res.ok);
+    std::vector<double> times, tip;
+    for (const auto& s : res.samples) times.push_back(s.t), tip.push_back(r.td.tip_displacement.dot(s.q));
     const GlobalError ge =
-        measure_global_error(r.td.system, r.td.q0, r.td.v0, set, res, r.td.tip_displacement);
+        measure_global_error(r.td.system, r.td.q0, r.td.v0, set, times, tip, r.td.tip_displacement);
     REQUIRE(ge.available);
     error[pinned] = ge.max_relative;
     const auto warning = global_error_warning(ge, sim.rtol, sim.atol, set.atol);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
@@ -116,24 +117,39 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   double last_print = -1;
   const bool progress = report && sim.duration > 0;
   ProgressLine line;
+  // The records are built sample by sample as the integrator goes: the samples themselves are kept only
+  // for the wet section loads (their hydrodynamic memory convolves the whole history). A 3-h, 20-Hz run
+  // then holds its output, not its samples as well (tools/bench_memory.sh).
+  const auto expected = static_cast<std::size_t>(std::floor(sim.duration / sim.sample_interval + 1e-9)) + 1;
+  // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
+  const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
+  // [section_loads] heights: equilibrium of the part above (statespace/SectionLoadHistory), with the
+  // hydrodynamic loads above a wet height from the samples (statespace/WetSectionHistory).
+  const SectionLoadRows section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
+  SampleRecorder records(td, expected);
+  BaseLoadRecorder base_recorder(base_rows, expected);
+  SectionLoadRecorder section_recorder(section_rows, td.system, expected);
+  std::optional<WaveRecorder> wave_recorder;
+  if (wave_history) wave_recorder.emplace(td, wave_history, expected);
   auto on_sample = [&](const Sample& s) {
+    records.add(s);
+    base_recorder.add(s);
+    section_recorder.add(s);
+    if (wave_recorder) wave_recorder->add(s);
     if (progress && s.t - last_print >= sim.duration / 50) {
       line.update(s.t / sim.duration,
                   fmt::format("simulate {}: t = {:.1f} / {:.1f} s", sc.name, s.t, sim.duration));
       last_print = s.t;
     }
   };
-  IntegrationResult res = integrate(td.system, td.q0, td.v0, set, on_sample);
+  IntegrationResult res =
+      integrate(td.system, td.q0, td.v0, set, on_sample, has_wet_sections(sc.model, sc.section_heights));
   line.finish();
-  SimulationRecord rec = record_samples(td, res);
-  const GlobalError ge = measure_global_error(td.system, td.q0, td.v0, set, res, td.tip_displacement);
-  // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
-  const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
-  const BaseLoadRecord base_loads = record_base_loads(base_rows, res);
-  // [section_loads] heights: equilibrium of the part above (statespace/SectionLoadHistory), with the
-  // hydrodynamic loads above a wet height from the samples (statespace/WetSectionHistory).
-  const SectionLoadRows section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
-  SectionLoadRecord section_loads = record_section_loads(section_rows, td.system, res);
+  SimulationRecord rec = records.finish();
+  const GlobalError ge =
+      measure_global_error(td.system, td.q0, td.v0, set, rec.time, rec.tip, td.tip_displacement);
+  const BaseLoadRecord base_loads = base_recorder.finish();
+  SectionLoadRecord section_loads = section_recorder.finish();
   std::vector<std::string> wet_notes;
   add_wet_section_loads(an, sc, td, sc.waves.kind != WaveKind::None ? &wave_plan : nullptr, res,
                         section_loads, wet_notes);
@@ -152,8 +168,8 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
     write_errors(f);
   };
   if (wave_history) {
-    auto wave_record = std::make_shared<WaveRunRecord>(
-        record_waves(td, wave_plan, *wave_history, wave_excitation, res.samples, base_rows));
+    auto wave_record =
+        std::make_shared<WaveRunRecord>(wave_recorder->finish(wave_plan, wave_excitation, base_rows));
     extra = [&, wave_record](Hdf5File& f) {
       write_base_loads(f, base_rows, base_loads);
       write_section_loads(f, section_rows, section_loads);

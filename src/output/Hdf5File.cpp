@@ -105,13 +105,32 @@ void Hdf5File::write(const std::string& name, const std::vector<double>& data, c
 
 void Hdf5File::write(const std::string& name, const Eigen::MatrixXd& data, const std::string& units,
                      const std::string& description) {
+  // Row blocks through a small row-major buffer: a 3-h run's (samples x channels) histories would
+  // otherwise be copied whole (tens of MB) to be written once.
+  write_rows(
+      name, data.rows(), data.cols(),
+      [&](Eigen::Index first, Eigen::Index count) { return Eigen::MatrixXd(data.middleRows(first, count)); },
+      units, description);
+}
+
+void Hdf5File::write_rows(const std::string& name, Eigen::Index rows, Eigen::Index cols,
+                          const RowBlock& block, const std::string& units, const std::string& description) {
   ensure_groups(name);
   if (file_->nameExists(name)) file_->unlink(name);
-  hsize_t dims[2] = {static_cast<hsize_t>(data.rows()), static_cast<hsize_t>(data.cols())};
+  hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
   H5::DataSpace space(2, dims);
   H5::DataSet ds = file_->createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = data;
-  if (rm.size() > 0) ds.write(rm.data(), H5::PredType::NATIVE_DOUBLE);
+  constexpr Eigen::Index kBlockRows = 8192;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm;
+  for (Eigen::Index r0 = 0; r0 < rows && cols > 0; r0 += kBlockRows) {
+    const Eigen::Index n = std::min(kBlockRows, rows - r0);
+    rm = block(r0, n);
+    hsize_t start[2] = {static_cast<hsize_t>(r0), 0}, count[2] = {static_cast<hsize_t>(n), dims[1]};
+    H5::DataSpace fspace = ds.getSpace();
+    fspace.selectHyperslab(H5S_SELECT_SET, count, start);
+    H5::DataSpace mspace(2, count);
+    ds.write(rm.data(), H5::PredType::NATIVE_DOUBLE, mspace, fspace);
+  }
   put_string_attribute(ds, "units", units);
   if (!description.empty()) put_string_attribute(ds, "description", description);
 }

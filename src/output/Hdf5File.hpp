@@ -4,6 +4,7 @@
 // SIGKILL, by the next run writing <path> (output/TemporaryFiles.hpp). Every dataset carries a `units`
 // attribute (SI).
 #include <Eigen/Dense>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -38,6 +39,11 @@ class Hdf5File {
   /// A row-major rows x cols dataset.
   void write(const std::string& name, const Eigen::MatrixXd& data, const std::string& units,
              const std::string& description = "");
+  /// A rows x cols dataset written in row blocks: block(first, count) gives rows first .. first + count - 1
+  /// (count x cols), so that a long history need not exist whole (or transposed) in memory.
+  using RowBlock = std::function<Eigen::MatrixXd(Eigen::Index first, Eigen::Index count)>;
+  void write_rows(const std::string& name, Eigen::Index rows, Eigen::Index cols, const RowBlock& block,
+                  const std::string& units, const std::string& description = "");
   /// A rank-3 dataset (count x rows x cols), e.g. added mass over frequency.
   void write(const std::string& name, const std::vector<Eigen::MatrixXd>& stack, const std::string& units,
              const std::string& description = "");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -15,46 +16,57 @@
 
 namespace monotower {
 
-SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResult& res) {
-  SimulationRecord r;
-  const auto& M = td.system.M;
-  const auto& K = td.system.K;
-  const Eigen::Index ns = static_cast<Eigen::Index>(res.samples.size());
-  r.modal_structural.resize(ns, td.modes);
-  r.modal_sloshing.resize(ns, td.sloshing_block.rows());
-  double radiated = 0, prev_power = 0, prev_t = 0;
-  Eigen::VectorXd work(M.rows());  // one buffer for the products (no allocation per sample)
-  for (auto* v : {&r.time, &r.tip, &r.tip_rotation, &r.tip_acceleration, &r.base, &r.base_rotation, &r.wall,
-                  &r.heave, &r.kinetic, &r.potential, &r.radiated})
-    v->reserve(static_cast<std::size_t>(ns));
-  for (Eigen::Index i = 0; i < ns; ++i) {
-    const Sample& s = res.samples[static_cast<std::size_t>(i)];
-    r.time.push_back(s.t);
-    r.tip.push_back(td.tip_displacement.dot(s.q));
-    r.tip_rotation.push_back(td.tip_rotation.dot(s.q));
-    r.tip_acceleration.push_back(td.tip_displacement.dot(s.qdd));
-    r.base.push_back(td.base_displacement.dot(s.q));
-    r.base_rotation.push_back(td.base_rotation.dot(s.q));
-    r.wall.push_back(td.wall_elevation.dot(s.q));
-    r.heave.push_back(td.heave_displacement.dot(s.q));
-    work.noalias() = M * s.qd;
-    r.kinetic.push_back(0.5 * s.qd.dot(work));
-    work.noalias() = K * s.q;
-    r.potential.push_back(0.5 * s.q.dot(work));
-    // Radiated (and dissipated) work: int q'^T (f_rad + C q') dt, trapezoid over the samples.
-    double power = s.f_rad.size() ? s.qd.dot(s.f_rad) : 0.0;
-    if (td.system.C.size()) {
-      work.noalias() = td.system.C * s.qd;
-      power += s.qd.dot(work);
-    }
-    if (i > 0) radiated += 0.5 * (power + prev_power) * (s.t - prev_t);
-    prev_power = power, prev_t = s.t;
-    r.radiated.push_back(radiated);
-    r.modal_structural.row(i) = s.q.head(td.modes).transpose();
-    if (r.modal_sloshing.cols() > 0)
-      r.modal_sloshing.row(i).noalias() = s.q.transpose() * td.sloshing_block.transpose();
+SampleRecorder::SampleRecorder(const TimeDomainModel& td, std::size_t expected) : td_(td) {
+  const auto ns = static_cast<Eigen::Index>(expected);
+  r_.modal_structural.resize(ns, td.modes);
+  r_.modal_sloshing.resize(ns, td.sloshing_block.rows());
+  work_.resize(td.system.M.rows());
+  for (auto* v : {&r_.time, &r_.tip, &r_.tip_rotation, &r_.tip_acceleration, &r_.base, &r_.base_rotation,
+                  &r_.wall, &r_.heave, &r_.kinetic, &r_.potential, &r_.radiated})
+    v->reserve(expected);
+}
+
+void SampleRecorder::add(const Sample& s) {
+  const TimeDomainModel& td = td_;
+  SimulationRecord& r = r_;
+  const Eigen::Index i = count_++;
+  if (i >= r.modal_structural.rows()) {  // more samples than expected: grow by half
+    const Eigen::Index n = std::max<Eigen::Index>(i + 1, r.modal_structural.rows() * 3 / 2);
+    r.modal_structural.conservativeResize(n, Eigen::NoChange);
+    r.modal_sloshing.conservativeResize(n, Eigen::NoChange);
   }
-  return r;
+  r.time.push_back(s.t);
+  r.tip.push_back(td.tip_displacement.dot(s.q));
+  r.tip_rotation.push_back(td.tip_rotation.dot(s.q));
+  r.tip_acceleration.push_back(td.tip_displacement.dot(s.qdd));
+  r.base.push_back(td.base_displacement.dot(s.q));
+  r.base_rotation.push_back(td.base_rotation.dot(s.q));
+  r.wall.push_back(td.wall_elevation.dot(s.q));
+  r.heave.push_back(td.heave_displacement.dot(s.q));
+  work_.noalias() = td.system.M * s.qd;
+  r.kinetic.push_back(0.5 * s.qd.dot(work_));
+  work_.noalias() = td.system.K * s.q;
+  r.potential.push_back(0.5 * s.q.dot(work_));
+  // Radiated (and dissipated) work: int q'^T (f_rad + C q') dt, trapezoid over the samples.
+  double power = s.f_rad.size() ? s.qd.dot(s.f_rad) : 0.0;
+  if (td.system.C.size()) {
+    work_.noalias() = td.system.C * s.qd;
+    power += s.qd.dot(work_);
+  }
+  if (i > 0) radiated_ += 0.5 * (power + prev_power_) * (s.t - prev_t_);
+  prev_power_ = power, prev_t_ = s.t;
+  r.radiated.push_back(radiated_);
+  r.modal_structural.row(i) = s.q.head(td.modes).transpose();
+  if (r.modal_sloshing.cols() > 0)
+    r.modal_sloshing.row(i).noalias() = s.q.transpose() * td.sloshing_block.transpose();
+}
+
+SimulationRecord SampleRecorder::finish() {
+  if (r_.modal_structural.rows() != count_) {
+    r_.modal_structural.conservativeResize(count_, Eigen::NoChange);
+    r_.modal_sloshing.conservativeResize(count_, Eigen::NoChange);
+  }
+  return std::move(r_);
 }
 
 void write_simulation(const std::string& path, const Scenario& sc, const EigenAnalysis& an,
@@ -118,12 +130,20 @@ void write_simulation(const std::string& path, const Scenario& sc, const EigenAn
     // every block.
     {
       const Eigen::MatrixXd& P = td.system.radiation.P;
-      std::vector<Eigen::MatrixXd> physical;
-      physical.reserve(td.kernel->samples().size());
-      for (const auto& k : td.kernel->samples()) physical.push_back(P.transpose() * k * P);
-      f.write("/radiation/kernel", physical, "kg/s^2",
-              "samples x n x n: K_r(t) on the integrated coordinates (retained modes eta, m, then heave v3, "
-              "m): f_rad = int K_r(t - tau) q'(tau) d tau");
+      const auto& samples = td.kernel->samples();
+      const std::size_t n = static_cast<std::size_t>(P.cols());
+      std::vector<double> physical;  // C order, samples x n x n (one copy of the kernel, not two)
+      physical.reserve(samples.size() * n * n);
+      Eigen::MatrixXd k;
+      for (const auto& s : samples) {
+        k.noalias() = P.transpose() * s * P;
+        for (Eigen::Index i = 0; i < k.rows(); ++i)
+          for (Eigen::Index j = 0; j < k.cols(); ++j) physical.push_back(k(i, j));
+      }
+      f.write_array(
+          "/radiation/kernel", {samples.size(), n, n}, physical, "kg/s^2",
+          "samples x n x n: K_r(t) on the integrated coordinates (retained modes eta, m, then heave v3, "
+          "m): f_rad = int K_r(t - tau) q'(tau) d tau");
       f.attribute("/radiation/kernel", "coordinates", "eta_1..eta_m (m, /modal/scale), then v3 (m) if heave");
     }
     f.write("/radiation/omega", td.kernel_omega, "rad/s", "frequency grid of B(omega)");

@@ -21,7 +21,22 @@ struct SimulationRecord {
   Eigen::MatrixXd modal_structural, modal_sloshing;  // samples x retained modes, samples x Q_s
 };
 
-SimulationRecord record_samples(const TimeDomainModel& td, const IntegrationResult& result);
+/// The record one sample at a time (the integrator's callback), so that a run need not keep its samples
+/// (a 3-h, 20-Hz run's samples were a quarter of its memory); the modal rows are sized for
+/// expected_samples and trimmed (or grown) to what was added.
+class SampleRecorder {
+ public:
+  SampleRecorder(const TimeDomainModel& td, std::size_t expected_samples);
+  void add(const Sample& s);
+  SimulationRecord finish();
+
+ private:
+  const TimeDomainModel& td_;
+  SimulationRecord r_;
+  Eigen::VectorXd work_;  // one buffer for the products (no allocation per sample)
+  double radiated_ = 0, prev_power_ = 0, prev_t_ = 0;
+  Eigen::Index count_ = 0;
+};
 
 void write_simulation(const std::string& path, const Scenario& scenario, const EigenAnalysis& analysis,
                       const TimeDomainModel& td, const IntegrationResult& result, const SimulationRecord& rec,

@@ -38,12 +38,16 @@ void write_wave_output(Hdf5File& f, const waves::WavePlan& plan, const WaveRunRe
     if (s.spectrum == WaveSpectrumKind::Jonswap) f.attribute("/wave/elevation", "gamma", plan.gamma);
     f.attribute("/wave/elevation", "seed", static_cast<double>(s.seed));
   }
-  f.write("/wave/force/generalised", Eigen::MatrixXd(r.force.leftCols(r.force.cols() - 1)), "N",
-          "wave excitation force on each basis function b_k (samples x Q), linear between grid points");
-  f.write("/wave/force/heave",
-          std::vector<double>(r.force.col(r.force.cols() - 1).data(),
-                              r.force.col(r.force.cols() - 1).data() + r.force.rows()),
-          "N",
+  const Eigen::Index q = r.history->force.rows() - 1;  // the last row is heave
+  f.write_rows(
+      "/wave/force/generalised", r.samples(), q,
+      [&](Eigen::Index first, Eigen::Index count) {
+        return Eigen::MatrixXd(r.force_rows(first, count).leftCols(q));
+      },
+      "N", "wave excitation force on each basis function b_k (samples x Q), linear between grid points");
+  std::vector<double> heave(r.time.size());
+  for (std::size_t i = 0; i < heave.size(); ++i) heave[i] = r.history->at(q, r.time[i]);
+  f.write("/wave/force/heave", heave, "N",
           s.excitation == WaveExcitationKind::Strip
               ? "vertical wave excitation force (Froude-Krylov on the horizontal areas)"
               : "vertical wave excitation force (Haskind relation of the heave radiation solve)");

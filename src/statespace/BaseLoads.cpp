@@ -22,14 +22,16 @@ BaseLoadRows base_load_rows(const TimeDomainModel& td, const SoilSprings& soil) 
   return r;
 }
 
-BaseLoadRecord record_base_loads(const BaseLoadRows& rows, const IntegrationResult& result) {
-  BaseLoadRecord out;
-  if (!rows.available) return out;
-  for (const auto& s : result.samples) {
-    out.shear.push_back(rows.shear_q.dot(s.q) + rows.shear_v.dot(s.qd));
-    out.moment.push_back(rows.moment_q.dot(s.q) + rows.moment_v.dot(s.qd));
-  }
-  return out;
+BaseLoadRecorder::BaseLoadRecorder(const BaseLoadRows& rows, std::size_t expected) : rows_(rows) {
+  if (!rows.available) return;
+  out_.shear.reserve(expected);
+  out_.moment.reserve(expected);
+}
+
+void BaseLoadRecorder::add(const Sample& s) {
+  if (!rows_.available) return;
+  out_.shear.push_back(rows_.shear_q.dot(s.q) + rows_.shear_v.dot(s.qd));
+  out_.moment.push_back(rows_.moment_q.dot(s.q) + rows_.moment_v.dot(s.qd));
 }
 
 void base_load_transfer(const BaseLoadRows& rows, const Eigen::VectorXd& omega, const Eigen::MatrixXcd& q,

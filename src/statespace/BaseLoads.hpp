@@ -29,7 +29,17 @@ struct BaseLoadRecord {
   std::vector<double> shear, moment;  // N, N m at the samples
 };
 
-BaseLoadRecord record_base_loads(const BaseLoadRows& rows, const IntegrationResult& result);
+/// The record one sample at a time (the integrator's callback: a run need not keep its samples).
+class BaseLoadRecorder {
+ public:
+  BaseLoadRecorder(const BaseLoadRows& rows, std::size_t expected_samples);
+  void add(const Sample& s);
+  BaseLoadRecord finish() { return std::move(out_); }
+
+ private:
+  const BaseLoadRows& rows_;
+  BaseLoadRecord out_;
+};
 
 /// V_0(omega), M_0(omega) from DOF amplitudes q(omega) (n x omega.size(), time factor e^{-i omega t}).
 void base_load_transfer(const BaseLoadRows& rows, const Eigen::VectorXd& omega, const Eigen::MatrixXcd& q,

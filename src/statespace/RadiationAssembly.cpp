@@ -32,7 +32,6 @@ void fill_damping_cache(std::map<double, Eigen::MatrixXd>& cache, const std::vec
 /// The block-diagonal kernel of all blocks (on the finest dt, to the longest t_trunc; a block is
 /// zero beyond its own t_trunc, where it has decayed below the limit).
 RetardationKernel merge_blocks(const std::vector<BlockKernel>& blocks, int n) {
-  if (blocks.size() == 1) return *blocks.front().kernel;
   double dt = blocks.front().kernel->dt(), T = 0;
   for (const auto& b : blocks) dt = std::min(dt, b.kernel->dt()), T = std::max(T, b.kernel->t_trunc());
   const long ns = std::lround(T / dt);
@@ -172,7 +171,8 @@ BlockKernel block_kernel(const std::string& name, const std::function<Eigen::Mat
 void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int n, TimeDomainModel& td,
                         const FitStore* store) {
   for (const auto& b : blocks) td.kernel_checks.push_back(b.check);
-  td.kernel = std::make_shared<RetardationKernel>(merge_blocks(blocks, n));
+  td.kernel = blocks.size() == 1 ? blocks.front().kernel  // shared, not copied
+                                 : std::make_shared<RetardationKernel>(merge_blocks(blocks, n));
   if (kind == RadiationKind::Convolution) {
     td.system.radiation.model = RadiationModel::Convolution;
     td.system.radiation.kernel = td.kernel;

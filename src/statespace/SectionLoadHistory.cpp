@@ -1,6 +1,7 @@
 // Section loads of a time-domain run: the structural, gravity and point-load rows; see SectionLoadHistory.hpp.
 #include "statespace/SectionLoadHistory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -56,26 +57,38 @@ SectionLoadRows section_load_rows(const TimeDomainModel& td, const TowerGeometry
   return r;
 }
 
-SectionLoadRecord record_section_loads(const SectionLoadRows& rows, const LinearSystem& system,
-                                       const IntegrationResult& result) {
-  SectionLoadRecord out;
-  const Eigen::Index S = static_cast<Eigen::Index>(result.samples.size());
+SectionLoadRecorder::SectionLoadRecorder(const SectionLoadRows& rows, const LinearSystem& system,
+                                         std::size_t expected)
+    : rows_(rows), system_(system) {
   const Eigen::Index H = static_cast<Eigen::Index>(rows.heights.size());
-  out.shear.resize(S, H);
-  out.moment.resize(S, H);
-  if (H == 0) return out;
-  // Only the point loads above some section are evaluated (not the wave channels).
-  std::vector<std::size_t> above;
+  const Eigen::Index S = H > 0 ? static_cast<Eigen::Index>(expected) : 0;
+  out_.shear.resize(S, H);
+  out_.moment.resize(S, H);
   for (Eigen::Index k = 0; k < rows.shear_u.cols(); ++k)
-    if ((rows.shear_u.col(k).array() != 0).any()) above.push_back(static_cast<std::size_t>(k));
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(rows.shear_u.cols());
-  for (Eigen::Index j = 0; j < S; ++j) {
-    const Sample& s = result.samples[static_cast<std::size_t>(j)];
-    for (std::size_t k : above) u[static_cast<Eigen::Index>(k)] = system.u[k](s.t);
-    out.shear.row(j) = (rows.shear_qdd * s.qdd + rows.shear_u * u).transpose();
-    out.moment.row(j) = (rows.moment_qdd * s.qdd + rows.moment_q * s.q + rows.moment_u * u).transpose();
+    if ((rows.shear_u.col(k).array() != 0).any()) above_.push_back(static_cast<std::size_t>(k));
+  u_ = Eigen::VectorXd::Zero(rows.shear_u.cols());
+}
+
+void SectionLoadRecorder::add(const Sample& s) {
+  const Eigen::Index j = count_++;
+  if (rows_.heights.empty()) return;
+  if (j >= out_.shear.rows()) {  // more samples than expected: grow by half
+    const Eigen::Index n = std::max<Eigen::Index>(j + 1, out_.shear.rows() * 3 / 2);
+    out_.shear.conservativeResize(n, Eigen::NoChange);
+    out_.moment.conservativeResize(n, Eigen::NoChange);
   }
-  return out;
+  for (std::size_t k : above_) u_[static_cast<Eigen::Index>(k)] = system_.u[k](s.t);
+  out_.shear.row(j) = (rows_.shear_qdd * s.qdd + rows_.shear_u * u_).transpose();
+  out_.moment.row(j) = (rows_.moment_qdd * s.qdd + rows_.moment_q * s.q + rows_.moment_u * u_).transpose();
+}
+
+SectionLoadRecord SectionLoadRecorder::finish() {
+  const Eigen::Index H = static_cast<Eigen::Index>(rows_.heights.size());
+  if (out_.shear.rows() != count_) {
+    out_.shear.conservativeResize(count_, H);
+    out_.moment.conservativeResize(count_, H);
+  }
+  return std::move(out_);
 }
 
 }  // namespace monotower

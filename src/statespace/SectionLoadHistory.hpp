@@ -35,7 +35,21 @@ struct SectionLoadRecord {
   Eigen::MatrixXd shear, moment;  // samples x heights, N and N m
 };
 
-SectionLoadRecord record_section_loads(const SectionLoadRows& rows, const LinearSystem& system,
-                                       const IntegrationResult& result);
+/// The record one sample at a time (the integrator's callback: a run need not keep its samples); the rows
+/// are sized for expected_samples and trimmed (or grown) to what was added.
+class SectionLoadRecorder {
+ public:
+  SectionLoadRecorder(const SectionLoadRows& rows, const LinearSystem& system, std::size_t expected_samples);
+  void add(const Sample& s);
+  SectionLoadRecord finish();
+
+ private:
+  const SectionLoadRows& rows_;
+  const LinearSystem& system_;
+  std::vector<std::size_t> above_;  // the point-load channels above some section (not the wave channels)
+  Eigen::VectorXd u_;
+  SectionLoadRecord out_;
+  Eigen::Index count_ = 0;
+};
 
 }  // namespace monotower

@@ -75,29 +75,43 @@ Eigen::MatrixXcd wave_transfer(const TimeDomainModel& td, const Eigen::VectorXd&
   return out;
 }
 
-WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
-                           const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<Sample>& samples, const BaseLoadRows& base) {
-  WaveRunRecord r;
-  const Eigen::Index rows = history.force.rows(), ns = static_cast<Eigen::Index>(samples.size());
-  const Eigen::MatrixXd fw = wave_input_matrix(td);
-  r.force.resize(ns, rows);
-  double work = 0, prev_power = 0;
-  Eigen::VectorXd modal_velocity(fw.cols());  // F_w^T q' (no allocation per sample)
-  r.elevation.reserve(static_cast<std::size_t>(ns));
-  r.work.reserve(static_cast<std::size_t>(ns));
-  for (Eigen::Index i = 0; i < ns; ++i) {
-    const Sample& smp = samples[static_cast<std::size_t>(i)];
-    const double t = smp.t;
-    r.elevation.push_back(history.at(-1, t));
-    for (Eigen::Index k = 0; k < rows; ++k) r.force(i, k) = history.at(k, t);
-    // Power of the wave force q'^T F_w u_w(t); trapezoid between samples.
-    modal_velocity.noalias() = fw.transpose() * smp.qd;
-    const double power = r.force.row(i).dot(modal_velocity);
-    if (i > 0) work += 0.5 * (power + prev_power) * (t - samples[static_cast<std::size_t>(i - 1)].t);
-    prev_power = power;
-    r.work.push_back(work);
-  }
+Eigen::MatrixXd WaveRunRecord::force_rows(Eigen::Index first, Eigen::Index count) const {
+  const Eigen::Index rows = history->force.rows();
+  Eigen::MatrixXd out(count, rows);
+  for (Eigen::Index i = 0; i < count; ++i)
+    for (Eigen::Index k = 0; k < rows; ++k) out(i, k) = history->at(k, time[std::size_t(first + i)]);
+  return out;
+}
+
+WaveRecorder::WaveRecorder(const TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
+                           std::size_t expected)
+    : td_(td), fw_(wave_input_matrix(td)) {
+  force_.resize(1, history->force.rows());
+  modal_velocity_.resize(fw_.cols());
+  r_.history = std::move(history);
+  r_.elevation.reserve(expected);
+  r_.work.reserve(expected);
+  r_.time.reserve(expected);
+}
+
+void WaveRecorder::add(const Sample& smp) {
+  const waves::WaveHistory& history = *r_.history;
+  const double t = smp.t;
+  r_.elevation.push_back(history.at(-1, t));
+  for (Eigen::Index k = 0; k < force_.cols(); ++k) force_(0, k) = history.at(k, t);
+  // Power of the wave force q'^T F_w u_w(t); trapezoid between samples.
+  modal_velocity_.noalias() = fw_.transpose() * smp.qd;
+  const double power = force_.row(0).dot(modal_velocity_);
+  if (!r_.time.empty()) work_ += 0.5 * (power + prev_power_) * (t - r_.time.back());
+  prev_power_ = power;
+  r_.work.push_back(work_);
+  r_.time.push_back(t);
+}
+
+WaveRunRecord WaveRecorder::finish(const waves::WavePlan& plan, const Eigen::MatrixXcd& excitation,
+                                   const BaseLoadRows& base) {
+  const TimeDomainModel& td = td_;
+  WaveRunRecord r = std::move(r_);
   r.omega = plan.omega;
   r.amplitude = plan.amplitude;
   r.excitation = excitation;

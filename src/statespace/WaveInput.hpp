@@ -46,18 +46,37 @@ struct WaveTransferChannel {
 /// functions of the integrated system at the component frequencies.
 struct WaveRunRecord {
   std::vector<double> elevation;  ///< m
-  Eigen::MatrixXd force;          ///< samples x (Q + 1), N
   std::vector<double> work;       ///< J
-  Eigen::VectorXd omega;          ///< rad/s
-  Eigen::VectorXcd amplitude;     ///< c_j, m
-  Eigen::MatrixXcd excitation;    ///< components x (Q + 1), X(omega_j), N/m
+  /// The force at the output samples is read from the synthesised history when asked (force_rows): kept
+  /// whole it was a 3-h run's largest array (samples x (Q + 1)).
+  std::shared_ptr<const waves::WaveHistory> history;
+  std::vector<double> time;  ///< s, the output samples
+  /// Rows first .. first + count - 1 of the force at the output samples: count x (Q + 1), N.
+  Eigen::MatrixXd force_rows(Eigen::Index first, Eigen::Index count) const;
+  Eigen::Index samples() const { return static_cast<Eigen::Index>(time.size()); }
+  Eigen::VectorXd omega;        ///< rad/s
+  Eigen::VectorXcd amplitude;   ///< c_j, m
+  Eigen::MatrixXcd excitation;  ///< components x (Q + 1), X(omega_j), N/m
   std::vector<WaveTransferChannel> transfer;
 };
 
-/// Everything of WaveRunRecord from the run's samples (time, q') and the wave input; with base-load rows
-/// (elastic soil) also the base_shear and overturning_moment transfer functions.
-WaveRunRecord record_waves(const TimeDomainModel& td, const waves::WavePlan& plan,
-                           const waves::WaveHistory& history, const Eigen::MatrixXcd& excitation,
-                           const std::vector<Sample>& samples, const BaseLoadRows& base = {});
+/// Everything of WaveRunRecord from the run's samples (time, q', one at a time: the integrator's callback)
+/// and the wave input; with base-load rows (elastic soil) also the base_shear and overturning_moment
+/// transfer functions.
+class WaveRecorder {
+ public:
+  WaveRecorder(const TimeDomainModel& td, std::shared_ptr<const waves::WaveHistory> history,
+               std::size_t expected_samples);
+  void add(const Sample& s);
+  WaveRunRecord finish(const waves::WavePlan& plan, const Eigen::MatrixXcd& excitation,
+                       const BaseLoadRows& base = {});
+
+ private:
+  const TimeDomainModel& td_;
+  WaveRunRecord r_;
+  Eigen::MatrixXd fw_, force_;      // F_w; the force at the current sample (1 x (Q + 1))
+  Eigen::VectorXd modal_velocity_;  // F_w^T q' (no allocation per sample)
+  double work_ = 0, prev_power_ = 0;
+};
 
 }  // namespace monotower

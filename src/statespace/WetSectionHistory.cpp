@@ -102,6 +102,12 @@ Eigen::VectorXd causal_convolution(const Eigen::VectorXd& k, const Eigen::Vector
   return convolve_rows({{k}}, v, h).col(0);
 }
 
+bool has_wet_sections(const Model& model, const std::vector<double>& heights) {
+  for (double z : heights)
+    if (z < model.lowest_dry_height()) return true;
+  return false;
+}
+
 void add_wet_section_loads(const EigenAnalysis& an, const Scenario& sc, const TimeDomainModel& td,
                            const waves::WavePlan* plan, const IntegrationResult& res,
                            SectionLoadRecord& record, std::vector<std::string>& notes) {

@@ -25,6 +25,9 @@
 
 namespace monotower {
 
+/// Whether any of the heights lies below Model::lowest_dry_height (their loads need the run's samples).
+bool has_wet_sections(const Model& model, const std::vector<double>& heights);
+
 /// Adds the hydrodynamic loads of the heights below Model::lowest_dry_height to `record` (columns as
 /// rows.heights). `plan` null or of kind none: no wave force. Cost: one SectionHydro radiation solve per
 /// kernel frequency and per excitation-table frequency (not cached). Notes go to `notes`.

@@ -9,16 +9,17 @@ namespace monotower {
 
 GlobalError measure_global_error(const LinearSystem& sys, const Eigen::VectorXd& q0,
                                  const Eigen::VectorXd& v0, const IntegratorSettings& settings,
-                                 const IntegrationResult& run, const Eigen::RowVectorXd& row, int count) {
+                                 const std::vector<double>& times, const std::vector<double>& run_output,
+                                 const Eigen::RowVectorXd& row, int count) {
   GlobalError g;
   if (settings.method == Method::Exact || sys.radiation.model == RadiationModel::Convolution ||
-      run.samples.size() < 2 || count < 1)
+      times.size() < 2 || run_output.size() != times.size() || count < 1)
     return g;
   for (const auto& u : sys.u)
     if (!u.exact()) return g;
   IntegratorSettings ex = settings;
   ex.method = Method::Exact;
-  const std::size_t S = run.samples.size();
+  const std::size_t S = times.size();
   std::vector<std::size_t> pick;
   for (int i = 1; i <= count; ++i) pick.push_back((S - 1) * static_cast<std::size_t>(i) / count);
   pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
@@ -28,13 +29,13 @@ GlobalError measure_global_error(const LinearSystem& sys, const Eigen::VectorXd&
     g.peak = std::max(g.peak, std::abs(y));
     if (next < pick.size() && k == pick[next]) {
       g.times.push_back(s.t);
-      g.error.push_back(std::abs(row.dot(run.samples[k].q) - y));
+      g.error.push_back(std::abs(run_output[k] - y));
       ++next;
     }
     ++k;
   };
   // Up to the run's last sample (a failed run is compared where it got to).
-  ex.duration = std::min(settings.duration, run.samples.back().t);
+  ex.duration = std::min(settings.duration, times.back());
   if (!(ex.duration > 0)) return g;
   const IntegrationResult r = integrate(sys, q0, v0, ex, on_sample, false);
   if (!r.ok || g.times.empty()) return {};

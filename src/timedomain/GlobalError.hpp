@@ -20,10 +20,11 @@ struct GlobalError {
 };
 
 /// y = output_row . q; count sample times spread evenly over the run (always including the last one).
+/// run_output: the run's y at its sample times `times` (the run need not keep its samples).
 GlobalError measure_global_error(const LinearSystem& system, const Eigen::VectorXd& q0,
                                  const Eigen::VectorXd& v0, const IntegratorSettings& settings,
-                                 const IntegrationResult& run, const Eigen::RowVectorXd& output_row,
-                                 int count = 10);
+                                 const std::vector<double>& times, const std::vector<double>& run_output,
+                                 const Eigen::RowVectorXd& output_row, int count = 10);
 
 /// The warning for a run whose measured error exceeds 100 rtol (none otherwise): it names atol, the
 /// tolerance that then rules. atol_given: the scenario's simulation.atol (0: derived, atol_effective).
