@@ -119,7 +119,7 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   ProgressLine line;
   // The records are built sample by sample as the integrator goes: the samples themselves are kept only
   // for the wet section loads (their hydrodynamic memory convolves the whole history). A 3-h, 20-Hz run
-  // then holds its output, not its samples as well (tools/bench_memory.sh).
+  // then holds its output, not its samples as well (tools/bench_run_path.sh).
   const auto expected = static_cast<std::size_t>(std::floor(sim.duration / sim.sample_interval + 1e-9)) + 1;
   // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
   const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
