@@ -23,7 +23,10 @@
 #                                        generalised modes, K(t)), the foreign tables and the comparison (issue 22)
 #   output       statespace exchange     HDF5/CSV/JSON writers (write, never compute)
 #   spectral     output                  FFT, matrix pencil, verify
-#   campaign     spectral                samples of a campaign file through eigen or simulate + verify;
+#   run          spectral response       the pipelines of one run (eigen report, rao, simulate + verify) as
+#                                        functions from checked inputs to results in memory; writing the
+#                                        files is a separate step (cli, campaign and the Python module call it)
+#   campaign     run                     samples of a campaign file through eigen or simulate + verify;
 #                                        MPI (optional) only in campaign/Transport.cpp
 #   cli          everything              the executable
 function(monotower_stage name)
@@ -59,7 +62,8 @@ monotower_stage(statespace STAGES eigen loads scenario timedomain waves PACKAGES
 monotower_stage(exchange STAGES eigen timedomain)
 monotower_stage(output STAGES statespace exchange PACKAGES hdf5::hdf5_cpp hdf5::hdf5 hdf5::hdf5_hl)
 monotower_stage(spectral STAGES output PACKAGES PkgConfig::FFTW3)
-monotower_stage(campaign STAGES spectral)
+monotower_stage(run STAGES spectral response)
+monotower_stage(campaign STAGES run)
 # MPI is optional (campaign runs share samples among ranks); Debian's OpenMPI comes with libsundials-dev.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)

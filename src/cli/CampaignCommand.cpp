@@ -11,6 +11,7 @@
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
+#include "run/SimulateScenario.hpp"
 #include "scenario/Scenario.hpp"
 
 namespace monotower {

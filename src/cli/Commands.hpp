@@ -40,17 +40,6 @@ int run_verify(const std::string& file, const spectral::RunChecks& checks,
 /// (simulate --verify).
 int run_fitting_checks(const std::string& file);
 
-/// The simulate pipeline on a loaded scenario (SimulateCommand.cpp; campaigns of scenarios use it): eigen,
-/// time-domain model, integration, the output file sc.output_file (and its CSV). `report`: progress line
-/// and summary. Throws NumericalError when the integration stops early (the file holds what was computed).
-/// analysis: the hydro levels (and whether the sigma^2 iterations read the database's panels);
-/// hydro: the model's frequency-domain database (nullptr: computed for this run, not persisted);
-/// richer_hydro: the database of richer_discretisation(model): the file then holds the estimated errors of
-/// its coupled periods, /eigen/coupled_period_errors (nullptr: not estimated).
-void simulate_scenario(const Scenario& scenario, const AnalysisOptions& analysis,
-                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report,
-                       std::shared_ptr<const HydroDatabase> richer_hydro = nullptr);
-
 inline void register_commands(CLI::App& app, std::vector<CommandRunner>& runners) {
   register_eigen(app, runners);
   register_sweep(app, runners);
