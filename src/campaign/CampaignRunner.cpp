@@ -249,7 +249,7 @@ int run_campaign(const Campaign& c, const RunOptions& o) {
       Record r;
       r.index = i;
       r.inputs = sampler.inputs(i);
-      SampleResult res = run_sample(c, i, r.inputs, work_dir, o.simulate, o.hydro.get());
+      SampleResult res = run_sample(c, i, r.inputs, work_dir, o.hydro.get());
       r.ok = res.ok, r.outputs = std::move(res.outputs), r.reason = std::move(res.reason);
       const std::string line = record_line(r);
       std::lock_guard<std::mutex> lock(mutex);

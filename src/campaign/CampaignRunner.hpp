@@ -22,7 +22,6 @@ struct RunOptions {
   /// > 0: stop after this many new samples and leave the journal, as a killed run would (tests, manual
   /// splitting of a long run); a later run resumes.
   std::int64_t stop_after = 0;
-  ScenarioSimulator simulate;  // scenario campaigns: the simulate pipeline
   /// The hydrodynamic databases shared by the samples (one per distinct hydro inputs; issue 10); nullptr:
   /// every sample computes its own.
   std::shared_ptr<HydroDatabases> hydro;

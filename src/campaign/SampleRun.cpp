@@ -15,8 +15,8 @@
 #include "eigen/HeaveEigen.hpp"
 #include "model/ModelKeys.hpp"
 #include "output/Hdf5File.hpp"
+#include "run/SimulateScenario.hpp"
 #include "scenario/Scenario.hpp"
-#include "spectral/RunVerification.hpp"
 
 namespace monotower::campaign {
 namespace fs = std::filesystem;
@@ -95,13 +95,8 @@ void eigen_outputs(const Campaign& c, const EigenAnalysis& an, std::vector<doubl
 
 // Time-history statistics and the checks that fit one simulate output file (as simulate --verify).
 void scenario_outputs(const Campaign& c, const Scenario& sc, std::vector<double>& out) {
+  const bool passed = c.needs_verification() && verify_written_run(sc.output_file).passed();
   std::lock_guard<std::mutex> lock(hdf5_mutex());
-  bool passed = false;
-  if (c.needs_verification()) {
-    spectral::VerifyRequest request;
-    request.write = false;
-    passed = spectral::verify_run(sc.output_file, spectral::checks_for_run(sc.output_file), request).passed();
-  }
   Hdf5Reader file(sc.output_file);
   for (std::size_t j = 0; j < c.outputs.size(); ++j) {
     const auto& o = c.outputs[j];
@@ -139,8 +134,7 @@ std::vector<Override> sample_overrides(const Campaign& c, const std::vector<doub
 }
 
 SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector<double>& inputs,
-                        const std::string& work_dir, const ScenarioSimulator& simulate,
-                        HydroDatabases* hydro) {
+                        const std::string& work_dir, HydroDatabases* hydro) {
   // Samples that share the hydro inputs read one database (issue 10): A(omega) is solved once.
   auto database = [&](const Model& m) {
     return hydro ? hydro->for_model(m, c.external, c.internal) : std::shared_ptr<const HydroDatabase>{};
@@ -159,8 +153,7 @@ SampleResult run_sample(const Campaign& c, std::int64_t index, const std::vector
       Scenario sc = load_scenario(c.target_path, overrides);
       suspects = suspect_inputs(sc.model);
       sc.output_file = fmt::format("{}/sample-{}.h5", work_dir, index);
-      if (!simulate) throw InputError("scenario campaigns need the simulate pipeline (none handed in)");
-      simulate(sc, c.external, c.internal, database(sc.model));
+      simulate_scenario(sc, analysis_options(c), database(sc.model), false, false);
       scenario_outputs(c, sc, r.outputs);
       std::error_code ec;
       fs::remove(sc.output_file, ec);

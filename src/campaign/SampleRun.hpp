@@ -4,17 +4,12 @@
 // Any error of a sample (an override that makes the model invalid, a solver that fails) is caught and
 // becomes the sample's one-line reason: a failed sample never stops the campaign.
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "campaign/CampaignFile.hpp"
 #include "model/ModelFile.hpp"
 #include "output/HydroCache.hpp"
-
-namespace monotower {
-struct Scenario;
-}
 
 namespace monotower::campaign {
 
@@ -24,20 +19,15 @@ struct SampleResult {
   std::string reason;           // failed: the one-line error
 };
 
-/// Runs the simulate pipeline on a loaded scenario, writing scenario.output_file (the cli's
-/// simulate_scenario, handed in so that the campaign stage does not repeat it).
-using ScenarioSimulator = std::function<void(const Scenario&, HydroLevel external, HydroLevel internal,
-                                             std::shared_ptr<const HydroDatabase> hydro)>;
-
 /// The `--set` overrides of one input vector: every key of parameter k gets x_k ("%.17g": exact).
 std::vector<Override> sample_overrides(const Campaign& campaign, const std::vector<double>& inputs);
 
 /// Runs sample `index`; never throws for an error of the sample itself. Scenario campaigns write the
-/// sample's simulate output to a temporary file under `work_dir` (removed afterwards). hydro: the shared
+/// sample's simulate output (run/SimulateScenario.hpp) to a temporary file under `work_dir` (removed
+/// afterwards). hydro: the shared
 /// databases (nullptr: the sample computes its own).
 SampleResult run_sample(const Campaign& campaign, std::int64_t index, const std::vector<double>& inputs,
-                        const std::string& work_dir, const ScenarioSimulator& simulate,
-                        HydroDatabases* hydro = nullptr);
+                        const std::string& work_dir, HydroDatabases* hydro = nullptr);
 
 /// Loads the target with the central inputs (Sampler::central) so that an unknown key or a value the
 /// model refuses is bad input (InputError naming the campaign file) before any heavy work.

@@ -11,7 +11,6 @@
 #include "cli/Commands.hpp"
 #include "cli/ModelOptions.hpp"
 #include "core/Errors.hpp"
-#include "run/SimulateScenario.hpp"
 #include "scenario/Scenario.hpp"
 
 namespace monotower {
@@ -66,14 +65,6 @@ int run(const CampaignArgs& a) {
   o.csv = a.csv;
   o.progress = !a.quiet;
   o.stop_after = a.stop_after;
-  o.simulate = [](const Scenario& sc, HydroLevel external, HydroLevel internal,
-                  std::shared_ptr<const HydroDatabase> hydro) {
-    AnalysisOptions opt;
-    opt.external = external;
-    opt.internal = internal;
-    opt.interpolated_hydro = true;  // every sample has its own sigma^2: read the shared database's panels
-    simulate_scenario(sc, opt, std::move(hydro), false, false);
-  };
   o.hydro = std::make_shared<HydroDatabases>(a.hydro);
   if (!a.shard.empty()) parse_shard(a.shard, o.shard, o.shards);
   const int rc = campaign::run_campaign(c, o);

@@ -13,6 +13,7 @@
 #include "output/EigenOutput.hpp"
 #include "output/Json.hpp"
 #include "response/ModeLoads.hpp"
+#include "run/EigenRun.hpp"
 
 namespace monotower {
 namespace {
@@ -60,20 +61,15 @@ int run_eigen(const EigenArgs& a) {
   if (!a.heights.empty() && a.output.empty())
     throw InputError(model.source_file, "--height", fmt::format("{}", a.heights.front()),
                      "the per-mode section loads are written to -o FILE.h5: give -o");
-  AnalysisOptions opt = a.model.analysis();
-  opt.modes = a.modes;
   const OpenedHydro hydro = a.model.open_hydro_for(model);
-  EigenAnalysis an(model, opt, hydro.database);
-  std::unique_ptr<EigenAnalysis> richer;
   OpenedHydro richer_hydro;
-  if (!a.no_estimate) {
-    const Model rich = richer_discretisation(model);
-    richer_hydro = a.model.open_richer_hydro_for(rich);
-    richer = std::make_unique<EigenAnalysis>(rich, opt, richer_hydro.database);
-  }
-  EigenReport report = make_eigen_report(an, a.modes, richer.get());
+  if (!a.no_estimate) richer_hydro = a.model.open_richer_hydro_for(richer_discretisation(model));
+  const std::unique_ptr<EigenRun> run =
+      eigen_run(model, a.model.analysis(), a.modes, hydro.database, richer_hydro.database, !a.no_estimate);
+  const EigenAnalysis& an = *run->analysis;
+  const EigenReport& report = run->report;
   store_hydro(hydro);
-  if (richer) store_hydro(richer_hydro);
+  if (!a.no_estimate) store_hydro(richer_hydro);
   const auto too_coarse = discretisation_warnings(report, model, a.max_error);
   for (const auto& w : too_coarse) std::cerr << "warning: " << w << "\n";
   if (a.json) {

@@ -20,9 +20,8 @@
 #include "output/Hdf5File.hpp"
 #include "output/TextFile.hpp"
 #include "response/FrequencyResponse.hpp"
-#include "response/ResponseStatistics.hpp"
+#include "run/RaoRun.hpp"
 #include "scenario/SeaStateSpec.hpp"
-#include "waves/WaveSpectrum.hpp"
 
 namespace monotower {
 namespace {
@@ -38,42 +37,6 @@ struct RaoArgs {
   double duration = 10800;  // s, for the most probable maximum (default 3 h)
   bool duration_set = false;
 };
-
-/// One response channel: its transfer function and, in a sea state, its statistics. The name is the channel's
-/// one name in the CSV columns, the sea-state table and HDF5 (/rao/<name>, /loads/<name>, /sea_state/<name>).
-struct SeaStateChannel {
-  std::string name, units;  // units of the response (its spectrum: units^2 s/rad)
-  Eigen::VectorXcd H;
-  ResponseStatistics stats;
-};
-
-/// The channels of the CSV table (base loads always, NaN-free zeros on rigid soil, as the columns were) or,
-/// `with_base = r.base_loads`, of the sea-state statistics.
-std::vector<SeaStateChannel> response_channels(const FrequencyResponse& r, const std::vector<double>& heights,
-                                               bool with_base) {
-  std::vector<SeaStateChannel> c = {{"tip", "m", r.tip, {}},
-                                    {"tip_acceleration", "m/s^2", r.tip_acceleration, {}},
-                                    {"wall_elevation", "m", r.wall_elevation, {}},
-                                    {"heave", "m", r.heave, {}}};
-  if (with_base) {
-    c.push_back({"base_shear", "N", r.base_shear, {}});
-    c.push_back({"overturning_moment", "N m", r.overturning_moment, {}});
-  }
-  for (std::size_t h = 0; h < heights.size(); ++h)
-    c.push_back({fmt::format("bending_moment_z{:g}", heights[h]),
-                 "N m",
-                 r.bending_moment.col(static_cast<int>(h)),
-                 {}});
-  for (std::size_t h = 0; h < heights.size(); ++h) {  // dry and wet heights alike
-    c.push_back(
-        {fmt::format("section_shear_z{:g}", heights[h]), "N", r.section_shear.col(static_cast<int>(h)), {}});
-    c.push_back({fmt::format("section_moment_z{:g}", heights[h]),
-                 "N m",
-                 r.section_moment.col(static_cast<int>(h)),
-                 {}});
-  }
-  return c;
-}
 
 // A unit as a CSV-name suffix: "m/s^2" -> "m_s2", "N m" -> "Nm".
 std::string csv_unit(const std::string& units) {
@@ -107,55 +70,27 @@ int run_rao(const RaoArgs& a) {
     throw InputError(a.model.path, "-o", a.output, "must end in .h5 or .csv");
   WaveSettings sea;
   if (!a.sea_state.empty()) sea = parse_sea_state(a.sea_state, a.model.path);
-  if (!a.sea_state.empty() && a.grid.count < 2)
-    throw InputError(a.model.path, "--count", std::to_string(a.grid.count),
-                     "--sea-state needs at least 2 frequencies");
   if (a.duration_set && a.sea_state.empty())
     throw InputError(a.model.path, "--duration", fmt::format("{}", a.duration), "needs --sea-state");
-  if (!(a.duration > 0) || !std::isfinite(a.duration))
-    throw InputError(a.model.path, "--duration", fmt::format("{}", a.duration), "must be > 0 (s)");
   Model model = a.model.load();
-  if (a.model.external != "trefftz")
-    throw InputError(a.model.path, "--external", a.model.external,
-                     "rao needs \"trefftz\" (radiation damping and wave excitation)");
-  if (!model.has_sea()) throw InputError(a.model.path, "environment.sea_depth", "0", "rao needs sea water");
-  if (a.dashpots && model.soil.rigid)
-    throw InputError(a.model.path, "--soil-dashpots with soil.rigid", "true",
-                     "dashpots need an elastic soil");
+  const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(grid.data(), Eigen::Index(grid.size()));
+  RaoRequest q;
+  q.response.soil_dashpots = a.dashpots;
+  q.response.heights = a.heights;
+  q.sea = !a.sea_state.empty();
+  q.sea_state = sea;
+  q.duration = a.duration;
+  check_rao_request(model, a.model.analysis(), omega.size(), q);
   // A, B, X, A33, B33, X_3 from the model's database (--hydro, the cache or computed; stored after).
   const OpenedHydro hydro = a.model.open_hydro_for(model);
-  EigenAnalysis an(model, a.model.analysis(), hydro.database);
-  const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(grid.data(), Eigen::Index(grid.size()));
-  ResponseOptions ro;
-  ro.soil_dashpots = a.dashpots;
-  ro.heights = a.heights;
-  const FrequencyResponse r = frequency_response(an, omega, ro);
+  const std::unique_ptr<RaoRun> run = rao_run(model, a.model.analysis(), hydro.database, omega, q);
   store_hydro(hydro);
-  double eq = 0;  // the global-equilibrium check of the base loads
-  for (int k = 0; r.base_loads && k < a.grid.count; ++k) {
-    eq = std::max(eq, std::abs(r.base_shear(k) - r.base_shear_equilibrium(k)) /
-                          std::max(std::abs(r.base_shear(k)), 1e-300));
-    eq = std::max(eq, std::abs(r.overturning_moment(k) - r.overturning_moment_equilibrium(k)) /
-                          std::max(std::abs(r.overturning_moment(k)), 1e-300));
-  }
-  // Sea state: S(omega) on the rao grid, every channel's response spectrum and statistics.
-  std::vector<SeaStateChannel> channels;
-  Eigen::VectorXd S;
-  double captured = 0, wave_m0 = 0;
-  std::string sea_text;
-  if (!a.sea_state.empty()) {
-    const waves::WaveSpectrum spectrum(sea);
-    S.resize(a.grid.count);
-    for (int k = 0; k < a.grid.count; ++k) S(k) = spectrum.density(omega(k));
-    wave_m0 = spectrum.moment(0);
-    captured = spectral_moment(omega, S, 0) / wave_m0;
-    channels = response_channels(r, a.heights, r.base_loads);
-    for (auto& c : channels) c.stats = response_statistics(omega, c.H, S, a.duration);
-    sea_text = sea.spectrum == WaveSpectrumKind::Jonswap
-                   ? fmt::format("JONSWAP Hs = {:g} m, Tp = {:g} s, gamma = {:.4g}", sea.hs, sea.tp,
-                                 spectrum.gamma())
-                   : fmt::format("Pierson-Moskowitz Hs = {:g} m, Tp = {:g} s", sea.hs, sea.tp);
-  }
+  const EigenAnalysis& an = *run->analysis;
+  const FrequencyResponse& r = run->response;
+  const double eq = run->equilibrium, captured = run->captured, wave_m0 = run->wave_m0;
+  const std::vector<SeaStateChannel>& channels = run->channels;
+  const Eigen::VectorXd& S = run->S;
+  const std::string& sea_text = run->sea_text;
   if (ends_with(a.output, ".csv")) {
     // One column pair per channel, "<name>_re_<unit>", "<name>_im_<unit>": the names of the sea-state table
     // and of HDF5; the spectra "S_<name>" of a sea state after them.

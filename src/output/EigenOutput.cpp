@@ -223,26 +223,34 @@ void write_eigen_periods(Hdf5File& f, const EigenReport& r) {
           "heave period T_c0, the root of (40) with A33 (NaN without heave added mass)");
 }
 
-void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const EigenReport& r,
-                      const std::function<void(Hdf5File&)>& more) {
+std::vector<double> mode_shape_grid(const EigenAnalysis& an) {
   const double L = an.model().tower.length;
   std::vector<double> z;
   for (double s = 0; s < L; s += 1.0) z.push_back(s);
   z.push_back(L);
-  auto shapes = [&](const std::vector<Mode>& modes) {
-    Eigen::MatrixXd w(static_cast<Eigen::Index>(modes.size()), static_cast<Eigen::Index>(z.size()));
-    for (std::size_t k = 0; k < modes.size(); ++k) {
-      auto v = an.deflection(modes[k].weights, z);
-      // normalise int_0^L W^2 dz = 1 (trapezoid on the 1-m grid), as figure 6
-      double s = 0;
-      for (std::size_t i = 1; i < z.size(); ++i)
-        s += 0.5 * (z[i] - z[i - 1]) * (v[i] * v[i] + v[i - 1] * v[i - 1]);
-      const double c = s > 0 ? 1.0 / std::sqrt(s) : 1.0;
-      for (std::size_t i = 0; i < z.size(); ++i)
-        w(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = c * v[i];
-    }
-    return w;
-  };
+  return z;
+}
+
+Eigen::MatrixXd normalised_mode_shapes(const EigenAnalysis& an, const std::vector<Mode>& modes,
+                                       const std::vector<double>& z) {
+  Eigen::MatrixXd w(static_cast<Eigen::Index>(modes.size()), static_cast<Eigen::Index>(z.size()));
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    auto v = an.deflection(modes[k].weights, z);
+    // normalise int_0^L W^2 dz = 1 (trapezoid on the grid), as figure 6
+    double s = 0;
+    for (std::size_t i = 1; i < z.size(); ++i)
+      s += 0.5 * (z[i] - z[i - 1]) * (v[i] * v[i] + v[i - 1] * v[i - 1]);
+    const double c = s > 0 ? 1.0 / std::sqrt(s) : 1.0;
+    for (std::size_t i = 0; i < z.size(); ++i)
+      w(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i)) = c * v[i];
+  }
+  return w;
+}
+
+void write_eigen_hdf5(const std::string& path, const EigenAnalysis& an, const EigenReport& r,
+                      const std::function<void(Hdf5File&)>& more) {
+  const std::vector<double> z = mode_shape_grid(an);
+  auto shapes = [&](const std::vector<Mode>& modes) { return normalised_mode_shapes(an, modes, z); };
   Hdf5File f(path);
   f.attribute("/", "model", an.model().source_text);
   f.attribute("/", "software_version", std::string(MONOTOWER_VERSION));

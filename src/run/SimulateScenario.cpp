@@ -10,140 +10,162 @@
 #include "core/Errors.hpp"
 #include "core/ProgressLine.hpp"
 #include "eigen/DiscretisationError.hpp"
-#include "eigen/EigenAnalysis.hpp"
-#include "eigen/HeaveEigen.hpp"
 #include "output/Hdf5File.hpp"
-#include "output/HydroCache.hpp"
 #include "output/LoadsOutput.hpp"
-#include "output/SimulationOutput.hpp"
 #include "output/WaveOutput.hpp"
-#include "scenario/Scenario.hpp"
 #include "scenario/ScenarioLimits.hpp"
-#include "spectral/VerificationFile.hpp"
-#include "statespace/BaseLoads.hpp"
 #include "statespace/IntegratorChoice.hpp"
-#include "statespace/SectionLoadHistory.hpp"
-#include "statespace/TimeDomainModel.hpp"
-#include "statespace/WaveInput.hpp"
 #include "statespace/WetSectionHistory.hpp"
-#include "timedomain/GlobalError.hpp"
 #include "waves/WaveExcitationTable.hpp"
-#include "waves/WaveHistory.hpp"
 
 namespace monotower {
 
-void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
-                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report,
-                       std::shared_ptr<const HydroDatabase> richer_hydro) {
+std::unique_ptr<SimulationRun> simulate_run(const Scenario& scenario, const AnalysisOptions& opt,
+                                            std::shared_ptr<const HydroDatabase> hydro,
+                                            std::shared_ptr<const HydroDatabase> richer_hydro,
+                                            const SimulateHooks& hooks) {
+  auto run = std::make_unique<SimulationRun>();
+  run->scenario = scenario;
+  const Scenario& sc = run->scenario;
+  auto warn = [&](const std::string& s) {
+    if (hooks.warning) hooks.warning(s);
+  };
+  auto note = [&](const std::string& s) {
+    if (hooks.note) hooks.note(s);
+  };
   // [waves]: every check before the heavy work (waves/WaveHistory).
-  const waves::WavePlan wave_plan =
-      waves::plan_waves(sc.waves, sc.model, name_of(sc.simulation.radiation, kRadiationNames),
-                        sc.simulation.duration, sc.simulation.sample_interval);
-  for (const auto& w : wave_plan.warnings) std::cerr << "warning: " << w << "\n";
-  EigenAnalysis an(sc.model, opt, std::move(hydro));
+  run->wave_plan = waves::plan_waves(sc.waves, sc.model, name_of(sc.simulation.radiation, kRadiationNames),
+                                     sc.simulation.duration, sc.simulation.sample_interval);
+  const waves::WavePlan& wave_plan = run->wave_plan;
+  for (const auto& w : wave_plan.warnings) warn("warning: " + w);
+  run->analysis = std::make_unique<EigenAnalysis>(sc.model, opt, std::move(hydro));
+  EigenAnalysis& an = *run->analysis;
   if (sc.waves.kind != WaveKind::None && sc.waves.excitation == WaveExcitationKind::Trefftz)
     an.hydro().require_excitation(sc.source_file, "waves.excitation");
-  TimeDomainModel td = build_time_domain(an, sc);
-  const int reported_modes = std::min(td.modes, 12);
-  std::vector<Mode> coupled = an.coupled_modes(reported_modes);
-  std::vector<double> coupled_errors;  // DiscretisationError.hpp
-  std::string richer_text;
-  if (richer_hydro) {
+  run->td = build_time_domain(an, sc);
+  TimeDomainModel& td = run->td;
+  run->reported_modes = std::min(td.modes, 12);
+  run->coupled = an.coupled_modes(run->reported_modes);
+  if (richer_hydro) {  // DiscretisationError.hpp
     const EigenAnalysis richer(richer_discretisation(sc.model), opt, std::move(richer_hydro));
-    const PeriodErrors e = estimate_period_errors(an, {}, coupled, std::nan(""), richer);
-    coupled_errors = e.coupled, richer_text = e.richer;
+    const PeriodErrors e = estimate_period_errors(an, {}, run->coupled, std::nan(""), richer);
+    run->coupled_errors = e.coupled, run->richer_text = e.richer;
   }
   // The [verify] labels against the modes the file will hold, before the integration starts.
   const bool frozen =
       sc.simulation.radiation == RadiationKind::Frozen || sc.simulation.radiation == RadiationKind::None;
-  check_expected_modes(sc, frozen ? td.modes : reported_modes, td.heave);
-  std::shared_ptr<const waves::WaveHistory> wave_history;
-  Eigen::MatrixXcd wave_excitation;
+  check_expected_modes(sc, frozen ? td.modes : run->reported_modes, td.heave);
   if (sc.waves.kind != WaveKind::None) {
     // X(omega) from the producer of waves.excitation on the table grid of the components.
     const ExcitationCoefficients x =
         waves::wave_excitation_table(wave_plan, an.geometry(), an.basis(), an.hydro(), sc.source_file);
-    wave_excitation = waves::excitation_at_components(wave_plan, x);
-    wave_history = std::make_shared<const waves::WaveHistory>(waves::synthesise(wave_plan, x));
-    add_wave_force(td, wave_history, sc.simulation.integrator == IntegratorKind::Exact);
-    for (const auto& n : wave_plan.notes) std::cerr << "waves: " << n << "\n";
+    run->wave_excitation = waves::excitation_at_components(wave_plan, x);
+    run->wave_history = std::make_shared<const waves::WaveHistory>(waves::synthesise(wave_plan, x));
+    add_wave_force(td, run->wave_history, sc.simulation.integrator == IntegratorKind::Exact);
+    for (const auto& n : wave_plan.notes) note("waves: " + n);
   }
 
   const auto& sim = sc.simulation;
-  const IntegratorSettings set = integrator_settings(sim, td);
+  run->settings = integrator_settings(sim, td);
+  const IntegratorSettings& set = run->settings;
   double last_print = -1;
-  const bool progress = report && sim.duration > 0;
-  ProgressLine line;
   auto on_sample = [&](const Sample& s) {
-    if (progress && s.t - last_print >= sim.duration / 50) {
-      line.update(s.t / sim.duration,
-                  fmt::format("simulate {}: t = {:.1f} / {:.1f} s", sc.name, s.t, sim.duration));
+    if (hooks.progress && sim.duration > 0 && s.t - last_print >= sim.duration / 50) {
+      hooks.progress(s.t / sim.duration,
+                     fmt::format("simulate {}: t = {:.1f} / {:.1f} s", sc.name, s.t, sim.duration));
       last_print = s.t;
     }
   };
-  IntegrationResult res = integrate(td.system, td.q0, td.v0, set, on_sample);
-  line.finish();
-  SimulationRecord rec = record_samples(td, res);
-  const GlobalError ge = measure_global_error(td.system, td.q0, td.v0, set, res, td.tip_displacement);
+  run->result = integrate(td.system, td.q0, td.v0, set, on_sample);
+  const IntegrationResult& res = run->result;
+  run->record = record_samples(td, res);
+  run->global_error = measure_global_error(td.system, td.q0, td.v0, set, res, td.tip_displacement);
   // /loads: base shear and overturning moment from the soil reactions (statespace/BaseLoads).
-  const BaseLoadRows base_rows = base_load_rows(td, an.structure().soil);
-  const BaseLoadRecord base_loads = record_base_loads(base_rows, res);
+  run->base_rows = base_load_rows(td, an.structure().soil);
+  run->base_loads = record_base_loads(run->base_rows, res);
   // [section_loads] heights: equilibrium of the part above (statespace/SectionLoadHistory), with the
   // hydrodynamic loads above a wet height from the samples (statespace/WetSectionHistory).
-  const SectionLoadRows section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
-  SectionLoadRecord section_loads = record_section_loads(section_rows, td.system, res);
+  run->section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
+  run->section_loads = record_section_loads(run->section_rows, td.system, res);
   std::vector<std::string> wet_notes;
   add_wet_section_loads(an, sc, td, sc.waves.kind != WaveKind::None ? &wave_plan : nullptr, res,
-                        section_loads, wet_notes);
-  if (report)
-    for (const auto& n : wet_notes) std::cerr << n << "\n";
+                        run->section_loads, wet_notes);
+  for (const auto& n : wet_notes) note(n);
+  run->heave = heave_eigen(an);
+  if (run->wave_history)
+    run->wave_record = std::make_shared<const WaveRunRecord>(
+        record_waves(td, wave_plan, *run->wave_history, run->wave_excitation, res.samples, run->base_rows));
+  return run;
+}
+
+void write_simulation_run(const SimulationRun& run, const std::string& path, bool csv_too) {
   auto write_errors = [&](Hdf5File& f) {
-    if (!coupled_errors.empty())
-      f.write("/eigen/coupled_period_errors", coupled_errors, "1",
+    if (!run.coupled_errors.empty())
+      f.write("/eigen/coupled_period_errors", run.coupled_errors, "1",
               "estimated relative discretisation error of /eigen/coupled_periods, against a richer "
               "discretisation (" +
-                  richer_text + ")");
+                  run.richer_text + ")");
   };
   std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) {
-    write_base_loads(f, base_rows, base_loads);
-    write_section_loads(f, section_rows, section_loads);
+    write_base_loads(f, run.base_rows, run.base_loads);
+    write_section_loads(f, run.section_rows, run.section_loads);
+    if (run.wave_record) write_wave_output(f, run.wave_plan, *run.wave_record);
     write_errors(f);
   };
-  if (wave_history) {
-    auto wave_record = std::make_shared<WaveRunRecord>(
-        record_waves(td, wave_plan, *wave_history, wave_excitation, res.samples, base_rows));
-    extra = [&, wave_record](Hdf5File& f) {
-      write_base_loads(f, base_rows, base_loads);
-      write_section_loads(f, section_rows, section_loads);
-      write_wave_output(f, wave_plan, *wave_record);
-      write_errors(f);
-    };
-  }
+  Scenario sc = run.scenario;  // the file names itself (root attribute) as written
+  sc.output_file = path;
   {
     // HDF5 (Debian's serial build) is not thread-safe: campaign threads write one file at a time.
     std::lock_guard<std::mutex> lock(hdf5_mutex());
-    write_simulation(sc.output_file, sc, an, td, res, rec, coupled, heave_eigen(an),
-                     name_of(sim.integrator, kIntegratorNames), set, ge, extra);
+    write_simulation(path, sc, *run.analysis, run.td, run.result, run.record, run.coupled, run.heave,
+                     name_of(sc.simulation.integrator, kIntegratorNames), run.settings, run.global_error,
+                     extra);
   }
   if (csv_too) {
-    std::string csv = sc.output_file;
+    std::string csv = path;
     if (csv.size() > 3 && csv.substr(csv.size() - 3) == ".h5") csv = csv.substr(0, csv.size() - 3);
-    write_simulation_csv(csv + ".csv", rec);
+    write_simulation_csv(csv + ".csv", run.record);
   }
+}
+
+void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
+                       std::shared_ptr<const HydroDatabase> hydro, bool csv_too, bool report,
+                       std::shared_ptr<const HydroDatabase> richer_hydro) {
+  ProgressLine line;
+  SimulateHooks hooks;
+  hooks.warning = [](const std::string& s) { std::cerr << s << "\n"; };
+  hooks.note = [&](const std::string& s) {
+    if (report || s.rfind("waves: ", 0) == 0) std::cerr << s << "\n";
+  };
+  if (report) hooks.progress = [&](double fraction, const std::string& text) { line.update(fraction, text); };
+  const std::unique_ptr<SimulationRun> run =
+      simulate_run(sc, opt, std::move(hydro), std::move(richer_hydro), hooks);
+  line.finish();
+  write_simulation_run(*run, sc.output_file, csv_too);
+  const auto& sim = sc.simulation;
+  const IntegrationResult& res = run->result;
   if (report)
     std::cout << fmt::format("{}: {} samples to t = {:.3f} s, {} retained modes, radiation {}, {} -> {}\n",
-                             sc.name, rec.time.size(), res.last_good_time, td.modes,
+                             sc.name, run->record.time.size(), res.last_good_time, run->td.modes,
                              name_of(sim.radiation, kRadiationNames), res.stats.describe(), sc.output_file);
+  const GlobalError& ge = run->global_error;
   if (report && ge.available) {
     std::cout << fmt::format(
         "global error against the exact propagator: {:.3g} of the peak tip displacement ({} sample times)\n",
         ge.max_relative, ge.times.size());
-    if (const auto w = global_error_warning(ge, sim.rtol, sim.atol, set.atol))
+    if (const auto w = global_error_warning(ge, sim.rtol, sim.atol, run->settings.atol))
       std::cerr << "warning: " << *w << "\n";
   }
   if (!res.ok)
     throw NumericalError(res.message + " (last good time " + std::to_string(res.last_good_time) +
                          " s; the samples up to then are in " + sc.output_file + ")");
+}
+
+spectral::RunVerification verify_written_run(const std::string& path) {
+  spectral::VerifyRequest request;
+  request.write = false;
+  std::lock_guard<std::mutex> lock(hdf5_mutex());
+  return spectral::verify_run(path, spectral::checks_for_run(path), request);
 }
 
 }  // namespace monotower
