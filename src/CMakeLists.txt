@@ -29,6 +29,7 @@
 #   campaign     run                     samples of a campaign file through eigen or simulate + verify;
 #                                        MPI (optional) only in campaign/Transport.cpp
 #   cli          everything              the executable
+#   python       everything but cli      the Python module monotower (src/python/CMakeLists.txt; optional)
 function(monotower_stage name)
   cmake_parse_arguments(ARG "" "" "STAGES;PACKAGES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -83,10 +84,14 @@ target_link_libraries(monotower_core INTERFACE mt_campaign mt_response)
 # The allowed dependencies, for tools/check_layering.py.
 get_property(layers GLOBAL PROPERTY MONOTOWER_LAYERS)
 string(REPLACE ";" "\n" layers_text "${layers}")
-file(WRITE ${CMAKE_BINARY_DIR}/layers.txt "${layers_text}\n")
+# The Python module is a front end like cli (not a stage library) that may use every stage but cli.
+file(WRITE ${CMAKE_BINARY_DIR}/layers.txt "${layers_text}\npython:campaign\n")
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(monotower ${cli_sources})
 target_link_libraries(monotower PRIVATE monotower_core CLI11::CLI11)
 # The executable lives at build/monotower (README's commands use that path).
 set_target_properties(monotower PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python module (MONOTOWER_PYTHON=AUTO|ON|OFF).
+add_subdirectory(python)

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 PACKAGES=(g++ cmake ninja-build pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools libfmt-dev
           catch2 libtomlplusplus-dev libcli11-dev libfftw3-dev
           python3-numpy python3-scipy python3-matplotlib python3-h5py
-          python3-xarray python3-h5netcdf)  # xarray + h5netcdf: tests/py/test_exchange_files.py opens the Capytaine export
+          python3-xarray python3-h5netcdf  # xarray + h5netcdf: tests/py/test_exchange_files.py opens the Capytaine export
+          pybind11-dev python3-pybind11 python3-dev python3-pytest)  # the Python module monotower (src/python)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

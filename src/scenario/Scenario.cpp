@@ -11,6 +11,7 @@
 #include "model/ModelKeys.hpp"
 #include "model/TomlAccess.hpp"
 #include "scenario/ScenarioLimits.hpp"
+#include "scenario/ScenarioText.hpp"
 
 namespace monotower {
 namespace {
@@ -109,7 +110,12 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   if (!in) throw InputError(path, "(file)", path, "cannot be read: give an existing scenario file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  toml::table root = parse_toml_text(buffer.str(), path);
+  return load_scenario_text(buffer.str(), path, overrides);
+}
+
+Scenario load_scenario_text(const std::string& toml_text, const std::string& path,
+                            const std::vector<Override>& overrides) {
+  toml::table root = parse_toml_text(toml_text, path);
   std::vector<Override> model_overrides;
   for (const auto& o : overrides) {
     if (o.key.rfind("model.", 0) == 0) {
