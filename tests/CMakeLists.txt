@@ -56,6 +56,18 @@ foreach(py ${PY_TESTS})
   set_tests_properties(py_${name} PROPERTIES LABELS slow  # each runs the executable on a model
     ENVIRONMENT "MONOTOWER_CACHE=${MONOTOWER_TEST_CACHE}" FIXTURES_REQUIRED hydro_cache)
 endforeach()
+# The Python module's tests (issue 21; tests/py/api, pytest), when the module is built (MONOTOWER_PYTHON).
+if(TARGET monotower_python)
+  file(GLOB PY_API_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/py/api/test_*.py)
+  foreach(py ${PY_API_TESTS})
+    get_filename_component(name ${py} NAME_WE)
+    add_test(NAME py_api_${name} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${py}
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(py_api_${name} PROPERTIES LABELS slow TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MONOTOWER_BINARY=$<TARGET_FILE:monotower>;MONOTOWER_BUILD_DIR=${CMAKE_BINARY_DIR};MONOTOWER_CACHE=${MONOTOWER_TEST_CACHE}"
+      FIXTURES_REQUIRED hydro_cache)
+  endforeach()
+endif()
 # The stage layering of src/CMakeLists.txt, checked on the includes (header-only back-edges included).
 add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layering.py
          ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/layers.txt)

@@ -72,6 +72,10 @@ py::tuple read_datasets(const std::string& path) {
   py::dict values, units;
   for (const auto& [name, text] : names) {
     const std::string full = "/" + name;
+    try {
+      units[py::str(name)] = file.units(full);
+    } catch (const std::exception&) {  // every dataset of monotower has units; a foreign file may not
+    }
     if (text) {
       values[py::str(name)] = file.read_strings(full);
       continue;
@@ -82,10 +86,6 @@ py::tuple read_datasets(const std::string& path) {
     py::array_t<double> a(shape);
     std::copy(v.begin(), v.end(), a.mutable_data());
     values[py::str(name)] = a;
-    try {
-      units[py::str(name)] = file.units(full);
-    } catch (const std::exception&) {  // every dataset of monotower has units; a foreign file may not
-    }
   }
   return py::make_tuple(values, units);
 }

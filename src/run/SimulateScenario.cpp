@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -69,11 +70,16 @@ std::unique_ptr<SimulationRun> simulate_run(const Scenario& scenario, const Anal
   run->settings = integrator_settings(sim, td);
   const IntegratorSettings& set = run->settings;
   double last_print = -1;
+  auto last_call = std::chrono::steady_clock::now();
   auto on_sample = [&](const Sample& s) {
-    if (hooks.progress && sim.duration > 0 && s.t - last_print >= sim.duration / 50) {
+    if (!hooks.progress || !(sim.duration > 0)) return;
+    // Every 2 % of the record, and at least every 0.2 s of wall time (a hook that checks for Ctrl-C).
+    const auto now = std::chrono::steady_clock::now();
+    if (s.t - last_print >= sim.duration / 50 || now - last_call >= std::chrono::milliseconds(200)) {
       hooks.progress(s.t / sim.duration,
                      fmt::format("simulate {}: t = {:.1f} / {:.1f} s", sc.name, s.t, sim.duration));
       last_print = s.t;
+      last_call = now;
     }
   };
   run->result = integrate(td.system, td.q0, td.v0, set, on_sample);
