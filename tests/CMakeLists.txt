@@ -67,6 +67,15 @@ if(TARGET monotower_python)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MONOTOWER_BINARY=$<TARGET_FILE:monotower>;MONOTOWER_BUILD_DIR=${CMAKE_BINARY_DIR};MONOTOWER_CACHE=${MONOTOWER_TEST_CACHE}"
       FIXTURES_REQUIRED hydro_cache)
   endforeach()
+  # The examples (examples/*.py, each under a minute), run as a user would; their figures go to the build tree.
+  file(GLOB PY_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/[a-z]*.py)
+  foreach(py ${PY_EXAMPLES})
+    get_filename_component(name ${py} NAME_WE)
+    add_test(NAME example_${name} COMMAND /usr/bin/python3 ${py} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(example_${name} PROPERTIES LABELS slow TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MONOTOWER_EXAMPLES_OUTPUT=${CMAKE_BINARY_DIR}/examples-output;MONOTOWER_CACHE=${MONOTOWER_TEST_CACHE}"
+      FIXTURES_REQUIRED hydro_cache)
+  endforeach()
 endif()
 # The stage layering of src/CMakeLists.txt, checked on the includes (header-only back-edges included).
 add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layering.py

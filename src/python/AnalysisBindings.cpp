@@ -46,8 +46,9 @@ py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& m, Eigen::Index q)
 
 std::shared_ptr<EigenRun> run_eigen(const Model& model, int modes, const std::string& external,
                                     const std::string& internal, bool estimate, const std::string& hydro_file,
-                                    bool cache) {
+                                    bool cache, bool interpolated) {
   AnalysisOptions opt;
+  opt.interpolated_hydro = interpolated;
   opt.external = level_argument("external", external);
   opt.internal = level_argument("internal", internal);
   if (modes < 1 || modes > 100)
@@ -235,7 +236,7 @@ void bind_analysis(py::module_& m) {
       .def("write",
            [](const EigenRun& r, const std::string& path) { write_eigen_hdf5(path, *r.analysis, r.report); });
   m.def("_eigen", &run_eigen, py::arg("model"), py::arg("modes"), py::arg("external"), py::arg("internal"),
-        py::arg("error_estimates"), py::arg("hydro"), py::arg("cache"));
+        py::arg("error_estimates"), py::arg("hydro"), py::arg("cache"), py::arg("interpolated"));
   m.def("_hydro", &run_hydro, py::arg("model"), py::arg("omega"), py::arg("external"), py::arg("internal"),
         py::arg("hydro"), py::arg("cache"));
   m.def("_rao", &run_rao, py::arg("model"), py::arg("omega"), py::arg("heights"), py::arg("soil_dashpots"),

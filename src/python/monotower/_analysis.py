@@ -48,15 +48,19 @@ class EigenResult:
 
 
 def eigen(model, modes=8, external="trefftz", internal="trefftz", error_estimates=True, hydro=None,
-          cache=True):
+          cache=True, interpolated=False):
     """The undamped eigenperiods of a model (as `monotower eigen`): an EigenResult (see its docstring for the
     arrays, their shapes and units).
 
     modes: structural modes reported (1..100, default 8, as --modes); external, internal: "strip" |
     "trefftz" hydrodynamic levels; error_estimates: the richer discretisation behind the estimated errors
     (False halves the cost, as --no-error-estimate); hydro: a database file (as --hydro); cache: read and
-    fill the hydro cache (False: as --no-cache)."""
-    return EigenResult(_core._eigen(model, modes, external, internal, error_estimates, _path(hydro), cache))
+    fill the hydro cache (False: as --no-cache); interpolated: the sigma^2 iterations read A(sigma) from the
+    database's interpolation panels instead of exact solves, as `sweep` and `campaign` do (True: a loop
+    over many models that share the hydro inputs, e.g. a soil or top-body study, costs milliseconds per
+    model instead of fresh solves; the panels' accuracy is 1e-9 relative in A, HydroDatabase.hpp)."""
+    return EigenResult(_core._eigen(model, modes, external, internal, error_estimates, _path(hydro), cache,
+                                    interpolated))
 
 
 def hydro(model, omega, external="trefftz", internal="trefftz", hydro=None, cache=True):
