@@ -8,6 +8,7 @@
 - overrides reach the model (as --set) and model.toml echoes them.
 """
 import json
+import tomllib
 
 import h5py
 import numpy as np
@@ -61,3 +62,7 @@ def test_overrides_as_set(binary):
     # The same model from its echoed TOML and from a dict of the same tables.
     again = mt.eigen(mt.load_model(m.toml), error_estimates=False)
     assert np.array_equal(again.structural_periods, e.structural_periods)
+    tables = tomllib.loads(m.toml)
+    from_dict = mt.load_model(tables)
+    assert tomllib.loads(from_dict.toml) == tables  # the dict's TOML holds the same values
+    assert np.array_equal(mt.eigen(from_dict, error_estimates=False).structural_periods, e.structural_periods)
