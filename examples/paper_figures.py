@@ -45,33 +45,30 @@ def against_soil(model_file, name, title, structural, coupled, sloshing, **fixed
     return rows
 
 
+def t1_curves(model_file, name, title, xlabel, key, xs, family_key, family, label):
+    """T1 against `key` over xs, one curve per value of `family_key` (figures 11 and 12)."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for v in family:
+        t1 = [periods(model_file, **{family_key: v, key: x}).structural_periods[0] for x in xs]
+        ax.plot(xs, t1, "-o", ms=3, label=label.format(v))
+    ax.set(xlabel=xlabel, ylabel="T1 (s)", title=title)
+    ax.legend(fontsize=7)
+    fig.savefig(output(name))
+    plt.close(fig)
+    say(name)
+
+
 def main():
     draugen, monopile = MODELS / "draugen.toml", MODELS / "monopile.toml"
     against_soil(draugen, "fig08.png", "Fig. 8: Draugen, structural periods", 2, 0, 3)
     against_soil(draugen, "fig09.png", "Fig. 9: Draugen, coupled periods", 3, 6, 3)
     against_soil(draugen, "fig10.png", "Fig. 10: M_p = 2.0e7 kg", 1, 2, 1, **{"top_body.mass": 2.0e7})
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    rg = np.linspace(10, 40, 7)
-    for z in (2.0, 5.0, 10.0, 13.75, 18.0, 23.0):
-        t1 = [periods(draugen, **{"top_body.centre_of_gravity": z, "top_body.radius_of_gyration": r})
-              .structural_periods[0] for r in rg]
-        ax.plot(rg, t1, "-o", ms=3, label=f"z_Cp = {z:g} m")
-    ax.set(xlabel="r_g (m)", ylabel="T1 (s)", title="Fig. 11: T1 against the radius of gyration")
-    ax.legend(fontsize=7)
-    fig.savefig(output("fig11.png"))
-    plt.close(fig)
-    say("fig11.png")
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    zc = np.linspace(0, 25, 6)
-    for mp in (1.7e7, 2.0e7, 2.3e7, 2.6e7, 2.8e7):
-        t1 = [periods(draugen, **{"top_body.mass": mp, "top_body.centre_of_gravity": z}).structural_periods[0]
-              for z in zc]
-        ax.plot(zc, t1, "-o", ms=3, label=f"M_p = {mp:.2g} kg")
-    ax.set(xlabel="z_Cp (m)", ylabel="T1 (s)", title="Fig. 12: T1 against the centre of gravity")
-    ax.legend(fontsize=7)
-    fig.savefig(output("fig12.png"))
-    plt.close(fig)
-    say("fig12.png")
+    t1_curves(draugen, "fig11.png", "Fig. 11: T1 against the radius of gyration", "r_g (m)",
+              "top_body.radius_of_gyration", np.linspace(10, 40, 7), "top_body.centre_of_gravity",
+              (2.0, 5.0, 10.0, 13.75, 18.0, 23.0), "z_Cp = {:g} m")
+    t1_curves(draugen, "fig12.png", "Fig. 12: T1 against the centre of gravity", "z_Cp (m)",
+              "top_body.centre_of_gravity", np.linspace(0, 25, 6), "top_body.mass",
+              (1.7e7, 2.0e7, 2.3e7, 2.6e7, 2.8e7), "M_p = {:.2g} kg")
     rows = against_soil(monopile, "fig13.png", "Fig. 13: gravity monopile", 1, 2, 1)
     # The soil stiffens the tower: T1 falls monotonically with G_s (figures 8 and 13).
     t1 = [r.structural_periods[0] for r in rows]
