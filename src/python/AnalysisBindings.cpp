@@ -55,16 +55,16 @@ std::shared_ptr<EigenRun> run_eigen(const Model& model, int modes, const std::st
     throw InputError(model.source_file, "modes", std::to_string(modes), "must be 1..100 (as eigen --modes)");
   return released(model, [&] {
     const HydroSource source = hydro_source(hydro_file, cache);
-    const OpenedHydro hydro = open_hydro(model, opt.external, opt.internal, source);
+    const OpenedHydro hydro = open_hydro_kept(model, opt.external, opt.internal, source);
     OpenedHydro richer;
     if (estimate) {
       HydroSource rich = source;
       rich.file.clear();  // a database file holds the model's own basis only
-      richer = open_hydro(richer_discretisation(model), opt.external, opt.internal, rich);
+      richer = open_hydro_kept(richer_discretisation(model), opt.external, opt.internal, rich);
     }
     std::shared_ptr<EigenRun> run = eigen_run(model, opt, modes, hydro.database, richer.database, estimate);
-    store_hydro(hydro);
-    if (estimate) store_hydro(richer);
+    store_hydro_kept(hydro);
+    if (estimate) store_hydro_kept(richer);
     return run;
   });
 }
@@ -79,11 +79,11 @@ py::dict run_hydro(const Model& model, const std::vector<double>& omega, const s
   OpenedHydro hydro;
   Eigen::MatrixXd a0, ainf;
   released(model, [&] {
-    hydro = open_hydro(model, ext, in, hydro_source(hydro_file, cache));
+    hydro = open_hydro_kept(model, ext, in, hydro_source(hydro_file, cache));
     for (double w : omega) samples.push_back(hydro.database->sample(w));
     a0 = hydro.database->added_mass_zero();
     ainf = hydro.database->added_mass_infinity();
-    store_hydro(hydro);
+    store_hydro_kept(hydro);
     return 0;
   });
   const HydroDatabase& db = *hydro.database;
@@ -134,9 +134,10 @@ py::dict run_rao(const Model& model, const std::vector<double>& omega, const std
       throw InputError(model.source_file, "omega", std::to_string(x), "every frequency must be > 0 (rad/s)");
   check_rao_request(model, opt, w.size(), q);
   std::unique_ptr<RaoRun> run = released(model, [&] {
-    const OpenedHydro hydro = open_hydro(model, opt.external, opt.internal, hydro_source(hydro_file, cache));
+    const OpenedHydro hydro =
+        open_hydro_kept(model, opt.external, opt.internal, hydro_source(hydro_file, cache));
     auto r = rao_run(model, opt, hydro.database, w, q);
-    store_hydro(hydro);
+    store_hydro_kept(hydro);
     return r;
   });
   const FrequencyResponse& r = run->response;

@@ -36,6 +36,17 @@ std::vector<Override> to_overrides(const std::vector<std::pair<std::string, std:
 /// Where the hydro database comes from: a database file, and whether the cache may be used.
 HydroSource hydro_source(const std::string& file, bool cache);
 
+/// The model's database as open_hydro (output/HydroCache.hpp) gives it, kept in this process between calls
+/// (keyed by the canonical hydro inputs and the source), so that a warm call reads memory, not the cache
+/// file; with the cache off (source.no_cache) every call opens a fresh one, as --no-cache. Thread safe.
+OpenedHydro open_hydro_kept(const Model& model, HydroLevel external, HydroLevel internal,
+                            const HydroSource& source);
+/// store_hydro when the database solved anything since its last store (the cache entry is rewritten
+/// only then).
+void store_hydro_kept(const OpenedHydro& opened);
+/// Forgets the databases kept in this process (monotower.forget_hydro()).
+void forget_hydro_kept();
+
 /// run() with the GIL released; a numerical failure gets the inputs most likely responsible appended, as
 /// on the command line (cli/ModelOptions.hpp, naming_suspects).
 template <class Run>

@@ -2,10 +2,13 @@
 #include <H5Cpp.h>
 
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 #include "core/Errors.hpp"
 #include "core/OptionNames.hpp"
 #include "hydro/ExternalWater.hpp"
+#include "hydro/HydroProblem.hpp"
 #include "output/Hdf5File.hpp"
 #include "python/Bindings.hpp"
 
@@ -29,6 +32,45 @@ HydroLevel level_argument(const std::string& argument, const std::string& text) 
   if (text == "none" || !parse_name(text, kHydroLevelNames, level))
     throw InputError(argument, argument, "\"" + text + "\"", "must be one of \"strip\", \"trefftz\"");
   return level;
+}
+
+namespace {
+struct KeptHydro {
+  std::mutex mutex;
+  std::map<std::string, OpenedHydro> opened;    // by source and canonical inputs
+  std::map<const HydroDatabase*, long> stored;  // fresh solves at the last store
+};
+KeptHydro& kept() {
+  static KeptHydro k;
+  return k;
+}
+}  // namespace
+
+OpenedHydro open_hydro_kept(const Model& model, HydroLevel external, HydroLevel internal,
+                            const HydroSource& source) {
+  if (source.no_cache) return open_hydro(model, external, internal, source);
+  const std::string key = source.file + "\n" + hydro_inputs_of(model, external, internal);
+  KeptHydro& k = kept();
+  std::lock_guard<std::mutex> lock(k.mutex);
+  auto it = k.opened.find(key);
+  if (it == k.opened.end()) it = k.opened.emplace(key, open_hydro(model, external, internal, source)).first;
+  return it->second;
+}
+
+void store_hydro_kept(const OpenedHydro& opened) {
+  if (!opened.database) return;
+  KeptHydro& k = kept();
+  std::lock_guard<std::mutex> lock(k.mutex);
+  const long fresh = static_cast<long>(opened.database->fresh_solves());
+  long& last = k.stored[opened.database.get()];
+  if (fresh > last && store_hydro(opened)) last = fresh;
+}
+
+void forget_hydro_kept() {
+  KeptHydro& k = kept();
+  std::lock_guard<std::mutex> lock(k.mutex);
+  k.opened.clear();
+  k.stored.clear();
 }
 
 void ProgressBridge::operator()(double fraction, const std::string& text) {
@@ -79,6 +121,8 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "monotower's compiled core (use the package monotower, not this module)";
   m.attr("__version__") = MONOTOWER_VERSION;
   bind_errors(m);
+  m.def("forget_hydro", &forget_hydro_kept,
+        "Forgets the hydrodynamic databases this process keeps between calls (the cache files stay).");
   bind_inputs(m);
   bind_analysis(m);
   bind_simulate(m);

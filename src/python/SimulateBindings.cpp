@@ -108,16 +108,16 @@ py::tuple run_simulate(const Scenario& scenario, const std::string& external, co
     released(scenario.model, [&] {
       // As `monotower simulate`: the model's database and that of the richer discretisation.
       const HydroSource source = hydro_source(hydro_file, cache);
-      const OpenedHydro hydro = open_hydro(scenario.model, opt.external, opt.internal, source);
+      const OpenedHydro hydro = open_hydro_kept(scenario.model, opt.external, opt.internal, source);
       OpenedHydro richer;
       if (estimate) {
         HydroSource rich = source;
         rich.file.clear();
-        richer = open_hydro(richer_discretisation(scenario.model), opt.external, opt.internal, rich);
+        richer = open_hydro_kept(richer_discretisation(scenario.model), opt.external, opt.internal, rich);
       }
       sim->run = simulate_run(scenario, opt, hydro.database, richer.database, hooks);
-      store_hydro(hydro);
-      if (estimate) store_hydro(richer);
+      store_hydro_kept(hydro);
+      if (estimate) store_hydro_kept(richer);
       const IntegrationResult& res = sim->run->result;
       if (!res.ok) {
         failure = res.message + " (last good time " + std::to_string(res.last_good_time) + " s)";

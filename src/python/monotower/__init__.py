@@ -18,13 +18,13 @@ a numerical failure raises monotower.NumericalError (a RuntimeError); Ctrl-C sto
 ($MONOTOWER_CACHE, else $XDG_CACHE_HOME/monotower, else ~/.cache/monotower) unless cache=False, or the
 file given as hydro=. See docs/guide/python.md.
 """
-from ._core import CheckFailed, Model, NumericalError, Scenario, __version__
+from ._core import CheckFailed, Model, NumericalError, Scenario, __version__, forget_hydro
 from ._inputs import load_model, load_scenario, to_toml
 from ._analysis import EigenResult, RaoResult, eigen, hydro, rao
 from ._simulate import CampaignResult, Simulation, campaign, simulate
 
 __all__ = [
     "CampaignResult", "CheckFailed", "EigenResult", "Model", "NumericalError", "RaoResult", "Scenario",
-    "Simulation", "__version__", "campaign", "eigen", "hydro", "load_model", "load_scenario", "rao",
+    "Simulation", "__version__", "campaign", "eigen", "forget_hydro", "hydro", "load_model", "load_scenario", "rao",
     "simulate", "to_toml",
 ]

@@ -66,3 +66,31 @@ def test_overrides_as_set(binary):
     from_dict = mt.load_model(tables)
     assert tomllib.loads(from_dict.toml) == tables  # the dict's TOML holds the same values
     assert np.array_equal(mt.eigen(from_dict, error_estimates=False).structural_periods, e.structural_periods)
+
+
+def test_the_cache_is_the_command_lines(binary, tmp_path):
+    # A fresh cache: Python fills it (one entry per database: the model's and the richer one's), the
+    # command line then reads it (its JSON equals Python's report), and a second Python call in the same
+    # process reads its kept databases without rewriting the entries.
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, MONOTOWER_CACHE=str(tmp_path / "cache"))
+    code = ("import os, sys, time, monotower as mt\n"
+            "m = mt.load_model(sys.argv[1])\n"
+            "j = mt.eigen(m).json()\n"
+            "d = sys.argv[2]\n"
+            "before = {f: os.stat(os.path.join(d, f)).st_mtime_ns for f in os.listdir(d)}\n"
+            "time.sleep(0.05)\n"
+            "assert mt.eigen(m).json() == j\n"
+            "after = {f: os.stat(os.path.join(d, f)).st_mtime_ns for f in os.listdir(d)}\n"
+            "assert before == after, (before, after)\n"
+            "print(len(before))\n"
+            "print(j)\n")
+    p = subprocess.run([sys.executable, "-c", code, MODEL, env["MONOTOWER_CACHE"]], env=env, capture_output=True,
+                       text=True)
+    assert p.returncode == 0, p.stderr
+    entries, report = p.stdout.splitlines()[:2]
+    assert int(entries) == 2
+    q = subprocess.run([binary, "eigen", MODEL, "--json"], env=env, capture_output=True, text=True)
+    assert q.returncode == 0 and json.loads(q.stdout) == json.loads(report)
