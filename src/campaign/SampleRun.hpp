@@ -24,8 +24,7 @@ std::vector<Override> sample_overrides(const Campaign& campaign, const std::vect
 
 /// Runs sample `index`; never throws for an error of the sample itself. Scenario campaigns write the
 /// sample's simulate output (run/SimulateScenario.hpp) to a temporary file under `work_dir` (removed
-/// afterwards). hydro: the shared
-/// databases (nullptr: the sample computes its own).
+/// afterwards). hydro: the shared databases (nullptr: the sample computes its own).
 SampleResult run_sample(const Campaign& campaign, std::int64_t index, const std::vector<double>& inputs,
                         const std::string& work_dir, HydroDatabases* hydro = nullptr);
 
