@@ -1,7 +1,9 @@
-// simulate and campaign for Python. A Simulation holds the run in memory (run/SimulateScenario.hpp); its
-// time histories are the datasets of the HDF5 file the one writer (output/SimulationOutput) makes of it,
-// written once to a private temporary folder and read back, so that their names and units are those of
-// `monotower simulate` by construction. The campaign runs as on the command line into its HDF5 file
+// simulate and campaign for Python. A Simulation's time histories are the datasets of the HDF5 file the
+// one writer (output/SimulationOutput) makes of the run (run/SimulateScenario.hpp), written once to a
+// private temporary folder and read back, so that their names and units are those of `monotower
+// simulate` by construction. The run itself is dropped then (at 20 Hz over 3 h its samples are most of a
+// run's memory): write() copies that file (its content does not depend on its name), verify() reads it,
+// the CSV comes from the kept records. The campaign runs as on the command line into its HDF5 file
 // (a temporary one unless given), read back the same way.
 #include <hdf5.h>
 
@@ -14,6 +16,7 @@
 #include "campaign/CampaignRunner.hpp"
 #include "eigen/DiscretisationError.hpp"
 #include "output/Hdf5File.hpp"
+#include "output/TemporaryFiles.hpp"
 #include "python/Bindings.hpp"
 #include "run/SimulateScenario.hpp"
 #include "spectral/VerificationText.hpp"
@@ -39,10 +42,35 @@ struct TemporaryFolder {
 };
 
 struct Simulation {
-  std::shared_ptr<SimulationRun> run;
   std::shared_ptr<TemporaryFolder> folder;
-  std::string image;  // the run's HDF5 file in `folder`
+  std::string image;        // the run's HDF5 file in `folder`
+  SimulationRecord record;  // the time histories of the CSV
+  std::string solver;       // the integrator's statistics, one line
+  int modes = 0;            // retained modes
 };
+
+// The image at `path`, through a temporary name and a rename (output/TemporaryFiles.hpp), so that no
+// half-written file is left; a CSV of the records beside it with csv.
+void write_copy(const Simulation& s, const std::string& path, bool csv) {
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  const std::string tmp = make_temporary_name(path);
+  register_temporary(tmp);
+  fs::copy_file(s.image, tmp, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(tmp, target, ec);
+  unregister_temporary(tmp);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError(path, "path", path, "cannot be written: give a writable file (" + ec.message() + ")");
+  }
+  if (csv) {
+    std::string c = path;
+    if (c.size() > 3 && c.substr(c.size() - 3) == ".h5") c = c.substr(0, c.size() - 3);
+    write_simulation_csv(c + ".csv", s.record);
+  }
+}
 
 herr_t collect_dataset(hid_t group, const char* name, const H5L_info_t*, void* data) {
   const hid_t object = H5Oopen(group, name, H5P_DEFAULT);
@@ -115,17 +143,21 @@ py::tuple run_simulate(const Scenario& scenario, const std::string& external, co
         rich.file.clear();
         richer = open_hydro_kept(richer_discretisation(scenario.model), opt.external, opt.internal, rich);
       }
-      sim->run = simulate_run(scenario, opt, hydro.database, richer.database, hooks);
+      const std::unique_ptr<SimulationRun> run =
+          simulate_run(scenario, opt, hydro.database, richer.database, hooks);
       store_hydro_kept(hydro);
       if (estimate) store_hydro_kept(richer);
-      const IntegrationResult& res = sim->run->result;
+      const IntegrationResult& res = run->result;
       if (!res.ok) {
         failure = res.message + " (last good time " + std::to_string(res.last_good_time) + " s)";
         return 0;
       }
       sim->folder = std::make_shared<TemporaryFolder>();
       sim->image = sim->folder->path + "/" + scenario.name + ".h5";
-      write_simulation_run(*sim->run, sim->image, false);
+      write_simulation_run(*run, sim->image, false);
+      sim->record = std::move(run->record);
+      sim->solver = res.stats.describe();
+      sim->modes = run->td.modes;
       return 0;
     });
   } catch (...) {
@@ -185,13 +217,12 @@ void bind_simulate(py::module_& m) {
           "write",
           [](const Simulation& s, const std::string& path, bool csv) {
             py::gil_scoped_release nogil;
-            write_simulation_run(*s.run, path, csv);
+            write_copy(s, path, csv);
           },
           py::arg("path"), py::arg("csv") = false)
       .def("verify", &verify_simulation)
-      .def_property_readonly("samples", [](const Simulation& s) { return s.run->record.time.size(); })
-      .def_property_readonly("solver", [](const Simulation& s) { return s.run->result.stats.describe(); })
-      .def_property_readonly("retained_modes", [](const Simulation& s) { return s.run->td.modes; });
+      .def_readonly("solver", &Simulation::solver)
+      .def_readonly("retained_modes", &Simulation::modes);
   m.def("_simulate", &run_simulate, py::arg("scenario"), py::arg("external"), py::arg("internal"),
         py::arg("error_estimates"), py::arg("hydro"), py::arg("cache"), py::arg("progress"));
 }
