@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -243,8 +244,10 @@ int run_campaign(const Campaign& c, const RunOptions& o) {
   std::vector<std::string> outbox;
   std::atomic<std::size_t> next{0};
   std::atomic<int> running{std::max(1, o.threads)};
+  std::atomic<bool> halt{false};          // o.poll threw: start no new sample
+  std::atomic<std::int64_t> finished{0};  // samples of this process done
   auto worker = [&] {
-    for (std::size_t k; (k = next++) < mine.size();) {
+    for (std::size_t k; !halt && (k = next++) < mine.size();) {
       const std::int64_t i = mine[k];
       Record r;
       r.index = i;
@@ -252,6 +255,7 @@ int run_campaign(const Campaign& c, const RunOptions& o) {
       SampleResult res = run_sample(c, i, r.inputs, work_dir, o.hydro.get());
       r.ok = res.ok, r.outputs = std::move(res.outputs), r.reason = std::move(res.reason);
       const std::string line = record_line(r);
+      ++finished;
       std::lock_guard<std::mutex> lock(mutex);
       if (root) {
         writer->append(line);
@@ -266,7 +270,18 @@ int run_campaign(const Campaign& c, const RunOptions& o) {
   for (int t = 0; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
   // The main thread is the only one that talks MPI: rank 0 writes what the others send, the others send.
   int remote_done = 0;
+  std::exception_ptr polled;  // what o.poll threw, rethrown once the threads are done
+  auto last_poll = std::chrono::steady_clock::now();
   for (;;) {
+    if (o.poll && !polled && std::chrono::steady_clock::now() - last_poll >= std::chrono::milliseconds(200)) {
+      last_poll = std::chrono::steady_clock::now();
+      try {
+        o.poll(finished, std::int64_t(mine.size()));
+      } catch (...) {
+        polled = std::current_exception();
+        halt = true;
+      }
+    }
     bool idle = true;
     if (root) {
       std::string line;
@@ -298,6 +313,10 @@ int run_campaign(const Campaign& c, const RunOptions& o) {
     if (idle) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   for (auto& t : pool) t.join();
+  if (polled) {
+    writer.reset();  // the journal keeps the finished samples: a later run resumes
+    std::rethrow_exception(polled);
+  }
   if (!root) {
     transport.send("");
     return 0;

@@ -4,6 +4,7 @@
 // (unless a shard) turns the journal into the campaign HDF5 file (output/CampaignOutput). A journal of
 // the same campaign found at start is resumed: its samples are not recomputed.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,11 @@ struct RunOptions {
   /// > 0: stop after this many new samples and leave the journal, as a killed run would (tests, manual
   /// splitting of a long run); a later run resumes.
   std::int64_t stop_after = 0;
+  /// Called by the main thread about every 0.2 s with the samples finished by this process and its total
+  /// (the Python module's progress callback and Ctrl-C check). When it throws, no new sample starts, the
+  /// running ones finish into the journal (a later run resumes, as after a kill) and the exception
+  /// propagates out of run_campaign.
+  std::function<void(std::int64_t finished, std::int64_t total)> poll;
   /// The hydrodynamic databases shared by the samples (one per distinct hydro inputs; issue 10); nullptr:
   /// every sample computes its own.
   std::shared_ptr<HydroDatabases> hydro;

@@ -186,7 +186,7 @@ py::dict verify_simulation(const Simulation& s) {
 }
 
 py::tuple run_campaign_file(const std::string& file, int jobs, const std::string& output,
-                            const std::string& hydro_file, bool cache, bool csv) {
+                            const std::string& hydro_file, bool cache, bool csv, py::object progress) {
   if (jobs < 1 || jobs > 256)
     throw InputError(file, "jobs", std::to_string(jobs), "must be 1..256 (as campaign -j)");
   const campaign::Campaign c = campaign::load_campaign(file);
@@ -201,10 +201,19 @@ py::tuple run_campaign_file(const std::string& file, int jobs, const std::string
     o.output = folder->path + "/" + c.name + ".h5";
   }
   o.hydro = std::make_shared<HydroDatabases>(hydro_source(hydro_file, cache));
-  {
+  ProgressBridge bridge(std::move(progress));
+  o.poll = [&](std::int64_t finished, std::int64_t total) {
+    bridge(
+        total > 0 ? double(finished) / double(total) : 1.0,
+        "campaign " + c.name + ": " + std::to_string(finished) + " / " + std::to_string(total) + " samples");
+  };
+  try {
     py::gil_scoped_release nogil;
     campaign::run_campaign(c, o);
     o.hydro->store_all();
+  } catch (...) {
+    bridge.rethrow();  // Ctrl-C or the callback's error
+    throw;
   }
   return read_datasets(o.output);
 }
@@ -229,7 +238,7 @@ void bind_simulate(py::module_& m) {
 
 void bind_campaign(py::module_& m) {
   m.def("_campaign", &run_campaign_file, py::arg("file"), py::arg("jobs"), py::arg("output"),
-        py::arg("hydro"), py::arg("cache"), py::arg("csv"));
+        py::arg("hydro"), py::arg("cache"), py::arg("csv"), py::arg("progress"));
   m.def("_read_datasets", &read_datasets, py::arg("path"));
 }
 

@@ -101,12 +101,14 @@ class CampaignResult:
         return f"<monotower.CampaignResult {len(self.inputs)} samples, outputs {self.output_names}>"
 
 
-def campaign(file, jobs=1, output=None, hydro=None, cache=True, csv=False):
+def campaign(file, jobs=1, output=None, hydro=None, cache=True, csv=False, progress=None):
     """Runs a campaign file (as `monotower campaign FILE -j jobs`) and returns a CampaignResult.
 
     output: the campaign HDF5 file to write (and its journal, resumed as on the command line); None: a
     temporary one, removed. Bad input raises ValueError before any sample runs; a failed sample is
-    recorded in result.failed, as in the file."""
+    recorded in result.failed, as in the file. progress: None or callable(fraction, text), called about
+    every 0.2 s; Ctrl-C (KeyboardInterrupt) or an exception it raises stops the campaign after the running
+    samples (with `output` given, its journal keeps them and a later call resumes)."""
     datasets, units = _core._campaign(str(file), int(jobs), "" if output is None else str(output),
-                                      "" if hydro is None else str(hydro), cache, csv)
+                                      "" if hydro is None else str(hydro), cache, csv, progress)
     return CampaignResult(datasets, units)

@@ -39,3 +39,31 @@ def test_campaign_equals_the_cli(binary, tmp_path):
         assert np.array_equal(c.statistics["mean"], h["statistics/mean"][()])
     assert np.allclose(c.statistics["mean"], c.outputs.mean(axis=0), rtol=1e-12, atol=0)
     assert c.units["outputs/values"] is not None
+
+
+def test_a_raising_progress_stops_and_the_journal_resumes(binary, tmp_path):
+    import os
+    import pytest
+    f = tmp_path / "c.toml"
+    f.write_text(CAMPAIGN.format(model=os.path.abspath("models/draugen.toml")).replace("count = 6", "count = 40"))
+    out = tmp_path / "api.h5"
+
+    class Stop(Exception):
+        pass
+
+    calls = []
+
+    def progress(fraction, text):
+        calls.append(fraction)
+        raise Stop(text)
+
+    with pytest.raises(Stop):
+        mt.campaign(f, output=out, progress=progress)
+    journal = str(out) + ".journal"
+    assert os.path.exists(journal) and not out.exists()  # stopped before the end: the journal is left
+    assert len(calls) == 1 and calls[0] < 1.0
+    c = mt.campaign(f, output=out)  # resumes
+    cli = tmp_path / "cli.h5"
+    run_cli(binary, "campaign", f, "-o", cli, "-q")
+    with h5py.File(cli) as h:
+        assert np.array_equal(c.outputs, h["outputs/values"][()])
