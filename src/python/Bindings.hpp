@@ -1,7 +1,7 @@
 #pragma once
 // The Python module monotower._core (pybind11): the run stage (src/run/) and the campaign stage behind
-// numpy arrays. The user-facing API, its docstrings and the conversions of dicts to TOML are in
-// monotower/__init__.py; this layer takes checked C++ inputs and returns arrays and dicts.
+// numpy arrays. The user-facing API, its docstrings and the conversions of dicts to TOML are in the
+// package (src/python/monotower/*.py); this layer takes checked C++ inputs and returns arrays and dicts.
 // Errors: InputError -> ValueError (the command line's one-line message), NumericalError ->
 // monotower.NumericalError (a RuntimeError), CheckFailed -> monotower.CheckFailed (a RuntimeError).
 // Long work runs with the GIL released; the integration's progress hook takes it back to call the

@@ -118,8 +118,7 @@ void write_simulation_run(const SimulationRun& run, const std::string& path, boo
     if (run.wave_record) write_wave_output(f, run.wave_plan, *run.wave_record);
     write_errors(f);
   };
-  Scenario sc = run.scenario;  // the file names itself (root attribute) as written
-  sc.output_file = path;
+  const Scenario& sc = run.scenario;  // the file's content does not depend on `path` (Python copies it)
   {
     // HDF5 (Debian's serial build) is not thread-safe: campaign threads write one file at a time.
     std::lock_guard<std::mutex> lock(hdf5_mutex());

@@ -36,8 +36,8 @@ struct SimulateHooks {
   NoticeHook note;        // notes after the integration ("waves: ...", the wet sections')
 };
 
-/// Everything one simulate run computed, in memory; write_simulation_run writes it. It stays where
-/// simulate_run built it (the analysis and the time-domain model refer to each other's data).
+/// Everything one simulate run computed, in memory; write_simulation_run writes it. Built in place by
+/// simulate_run and never copied or moved (an EigenAnalysis refers to its own members: it cannot move).
 struct SimulationRun {
   SimulationRun() = default;
   SimulationRun(const SimulationRun&) = delete;
