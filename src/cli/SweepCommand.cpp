@@ -20,6 +20,7 @@
 #include "output/Hdf5File.hpp"
 #include "output/HydroCache.hpp"
 #include "output/TextFile.hpp"
+#include "run/EigenRun.hpp"
 
 namespace monotower {
 namespace {
@@ -96,15 +97,14 @@ int run_sweep(const SweepArgs& a) {
     AnalysisOptions opt = a.model.analysis();
     opt.interpolated_hydro = true;  // every value has its own sigma^2: read the database's panels
     naming_suspects(
-        [&] {
-          EigenAnalysis an(model, opt, databases.for_model(model, opt.external, opt.internal));
-          if (a.no_estimate) {
-            reports.push_back(make_eigen_report(an, a.modes));
-          } else {  // every period with its estimated error (eigen/DiscretisationError.hpp)
-            const Model rich = richer_discretisation(model);
-            const EigenAnalysis richer(rich, opt, databases.for_model(rich, opt.external, opt.internal));
-            reports.push_back(make_eigen_report(an, a.modes, &richer));
-          }
+        [&] {  // every period with its estimated error unless --no-error-estimate (run/EigenRun.hpp)
+          const auto richer =
+              a.no_estimate ? nullptr
+                            : databases.for_model(richer_discretisation(model), opt.external, opt.internal);
+          reports.push_back(eigen_run(model, opt, a.modes,
+                                      databases.for_model(model, opt.external, opt.internal), richer,
+                                      !a.no_estimate)
+                                ->report);
           return 0;
         },
         [&] { return suspect_inputs(model); });
