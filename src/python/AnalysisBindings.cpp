@@ -228,6 +228,10 @@ void bind_analysis(py::module_& m) {
                                                              mode_shape_grid(*r.analysis));
                              })
       .def("json", [](const EigenRun& r) { return eigen_report_json(r.report); })
+      .def("too_coarse",
+           [](const EigenRun& r, double max_error) {
+             return discretisation_warnings(r.report, r.analysis->model(), max_error);
+           })
       .def("table",
            [](const EigenRun& r) {
              std::ostringstream s;

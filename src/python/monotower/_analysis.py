@@ -1,4 +1,6 @@
 """eigen, hydro, rao: the command line's eigen, hydro and rao pipelines as numpy arrays (SI units)."""
+import warnings
+
 import numpy as np
 
 from . import _core
@@ -48,7 +50,7 @@ class EigenResult:
 
 
 def eigen(model, modes=8, external="trefftz", internal="trefftz", error_estimates=True, hydro=None,
-          cache=True, interpolated=False):
+          cache=True, interpolated=False, max_error=1e-3):
     """The undamped eigenperiods of a model (as `monotower eigen`): an EigenResult (see its docstring for the
     arrays, their shapes and units).
 
@@ -58,9 +60,13 @@ def eigen(model, modes=8, external="trefftz", internal="trefftz", error_estimate
     fill the hydro cache (False: as --no-cache); interpolated: the sigma^2 iterations read A(sigma) from the
     database's interpolation panels instead of exact solves, as `sweep` and `campaign` do (True: a loop
     over many models that share the hydro inputs, e.g. a soil or top-body study, costs milliseconds per
-    model instead of fresh solves; the panels' accuracy is 1e-9 relative in A, HydroDatabase.hpp)."""
-    return EigenResult(_core._eigen(model, modes, external, internal, error_estimates, _path(hydro), cache,
-                                    interpolated))
+    model instead of fresh solves; the panels' accuracy is 1e-9 relative in A, HydroDatabase.hpp);
+    max_error: a period whose estimated relative error exceeds it gets a Python warning saying what to
+    change in the model (as eigen --max-error)."""
+    run = _core._eigen(model, modes, external, internal, error_estimates, _path(hydro), cache, interpolated)
+    for w in run.too_coarse(float(max_error)):
+        warnings.warn(w, stacklevel=2)
+    return EigenResult(run)
 
 
 def hydro(model, omega, external="trefftz", internal="trefftz", hydro=None, cache=True):
