@@ -30,9 +30,21 @@ class EigenResult:
         for name in ("structural_periods", "structural_period_errors", "coupled_periods",
                      "coupled_period_errors", "coupled_kinds", "coupled_sloshing_energy_share",
                      "sloshing_periods", "sloshing_period_errors", "heave_period", "heave_dry_period",
-                     "heave_period_error", "basis_size", "z", "structural_shapes", "coupled_shapes"):
+                     "heave_period_error", "basis_size"):
             setattr(self, name, getattr(run, name))
         self.error_estimate = run.error_estimate  # one line: the richer discretisation ("" if none)
+        self._shapes = {}
+
+    def _shape(self, name):  # evaluated on first use (a loop over periods does not pay for them)
+        if name not in self._shapes:
+            self._shapes[name] = getattr(self._run, name)
+        return self._shapes[name]
+
+    z = property(lambda self: self._shape("z"), doc="(nz,) m: 0, 1, 2, ... m and L")
+    structural_shapes = property(lambda self: self._shape("structural_shapes"),
+                                 doc="(n, nz) m^-1/2: W(z) per structural mode, int W^2 dz = 1")
+    coupled_shapes = property(lambda self: self._shape("coupled_shapes"),
+                              doc="(m, nz) m^-1/2: structural part W_c(z) per coupled mode, int W^2 dz = 1")
 
     def json(self):
         return self._run.json()
