@@ -1,6 +1,9 @@
 #include "core/Quadrature.hpp"
 
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <utility>
 
 namespace monotower {
 
@@ -10,7 +13,8 @@ double QuadratureRule::integrate(const std::function<double(double)>& f) const {
   return s;
 }
 
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+namespace {
+void solve_gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   x.assign(static_cast<std::size_t>(n), 0.0);
   w.assign(static_cast<std::size_t>(n), 0.0);
   const double pi = 3.14159265358979323846;
@@ -41,6 +45,23 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
     x[static_cast<std::size_t>(n - 1 - i)] = z;
     w[static_cast<std::size_t>(i)] = w[static_cast<std::size_t>(n - 1 - i)] = 2 / ((1 - z * z) * dp * dp);
   }
+}
+}  // namespace
+
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  // Solved once per n in a process (the Newton iterations were a fifth of a warm eigen-analysis, which
+  // builds its composite rules again for every model); the same numbers, read back.
+  static std::mutex mutex;
+  static std::map<int, std::pair<std::vector<double>, std::vector<double>>> solved;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = solved.find(n);
+  if (it == solved.end()) {
+    std::pair<std::vector<double>, std::vector<double>> r;
+    solve_gauss_legendre(n, r.first, r.second);
+    it = solved.emplace(n, std::move(r)).first;
+  }
+  x = it->second.first;
+  w = it->second.second;
 }
 
 QuadratureRule composite_gauss(double a, double b, const std::vector<double>& breakpoints,
