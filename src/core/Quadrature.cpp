@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <utility>
 
 namespace monotower {
 
@@ -13,7 +14,7 @@ double QuadratureRule::integrate(const std::function<double(double)>& f) const {
 }
 
 namespace {
-void compute_gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+void solve_gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
   x.assign(static_cast<std::size_t>(n), 0.0);
   w.assign(static_cast<std::size_t>(n), 0.0);
   const double pi = 3.14159265358979323846;
@@ -47,22 +48,20 @@ void compute_gauss_legendre(int n, std::vector<double>& x, std::vector<double>& 
 }
 }  // namespace
 
-// The rules are computed once per n and kept (the structural and hydrodynamic assemblies ask for the same
-// few n thousands of times: composite rules over every sub-interval, N(z) at every node); the cached
-// rule is the computed one, bit for bit.
 void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  static std::mutex lock;
-  static std::map<int, std::pair<std::vector<double>, std::vector<double>>> rules;
-  {
-    std::lock_guard<std::mutex> g(lock);
-    if (auto it = rules.find(n); it != rules.end()) {
-      x = it->second.first, w = it->second.second;
-      return;
-    }
+  // Solved once per n in a process (the Newton iterations were a fifth of a warm eigen-analysis, which
+  // builds its composite rules again for every model); the same numbers, read back.
+  static std::mutex mutex;
+  static std::map<int, std::pair<std::vector<double>, std::vector<double>>> solved;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = solved.find(n);
+  if (it == solved.end()) {
+    std::pair<std::vector<double>, std::vector<double>> r;
+    solve_gauss_legendre(n, r.first, r.second);
+    it = solved.emplace(n, std::move(r)).first;
   }
-  compute_gauss_legendre(n, x, w);
-  std::lock_guard<std::mutex> g(lock);
-  rules.emplace(n, std::make_pair(x, w));
+  x = it->second.first;
+  w = it->second.second;
 }
 
 QuadratureRule composite_gauss(double a, double b, const std::vector<double>& breakpoints,
