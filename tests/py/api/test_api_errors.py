@@ -92,3 +92,32 @@ def test_ctrl_c_interrupts_a_simulation():
     assert "KeyboardInterrupt" in err, err
     assert "finished" not in out
     assert time.time() - t0 < 30
+
+
+def test_the_gil_is_released_during_long_work(tmp_path):
+    # A fresh hydro database (cache=False: the Trefftz solves, about a second) in a thread: the main
+    # thread keeps running Python meanwhile only if the call released the GIL (held, it would count 0).
+    import threading
+    model = mt.load_model(MODEL)
+    done = threading.Event()
+
+    def work():
+        mt.eigen(model, error_estimates=False, cache=False)
+        done.set()
+
+    t = threading.Thread(target=work)
+    counted = 0
+    t.start()
+    time.sleep(0.05)
+    while not done.is_set():
+        counted += 1
+        time.sleep(0.001)
+    t.join()
+    assert counted > 20, counted
+
+
+def test_mode_shapes_reach_numpy_without_a_copy():
+    e = mt.eigen(mt.load_model(MODEL), modes=3, error_estimates=False)
+    w = e.structural_shapes
+    assert not w.flags["OWNDATA"] and w.base is not None  # a view of the Eigen matrix pybind11 moved out
+    assert w.flags["F_CONTIGUOUS"]
