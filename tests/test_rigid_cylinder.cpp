@@ -24,6 +24,7 @@
 #include <cmath>
 #include <complex>
 #include <fstream>
+#include <memory>
 
 #include "eigen/EigenAnalysis.hpp"
 #include "model/ModelFile.hpp"
@@ -75,6 +76,25 @@ const std::vector<reference::ModeShape> kModes{reference::ModeShape::surge(),
 
 double rel(cd x, cd y) { return std::abs(x - y) / std::abs(y); }
 
+/// The Trefftz-level analysis of the rigid cylinder (both water levels Trefftz, as the CLI's default).
+std::unique_ptr<EigenAnalysis> wet_analysis() {
+  AnalysisOptions ao;
+  ao.external = HydroLevel::Trefftz;
+  ao.internal = HydroLevel::Trefftz;
+  return std::make_unique<EigenAnalysis>(rigid_cylinder(), ao);
+}
+
+/// The closed-form response q = (u, theta) per metre of wave amplitude at omega, with constant base
+/// dashpots C (zero: none): (K - omega^2 (M + A) - i omega (B + C)) q = X.
+Eigen::Vector2cd closed_form_response(const TwoDof& s, const reference::UniformCylinder& ref, double w,
+                                      const Eigen::Matrix2d& C = Eigen::Matrix2d::Zero()) {
+  const auto c = ref.coefficients(w, kModes);
+  const Eigen::Vector2cd X(ref.maccamy_fuchs_force(w, kModes[0]), ref.maccamy_fuchs_force(w, kModes[1]));
+  const Eigen::Matrix2cd Z =
+      s.K.cast<cd>() - w * w * (s.M + c.added_mass).cast<cd>() - cd(0.0, w) * (c.damping + C).cast<cd>();
+  return Z.partialPivLu().solve(X);
+}
+
 }  // namespace
 
 TEST_CASE("Rigid cylinder on springs in water: periods against the two-degree-of-freedom closed form",
@@ -85,10 +105,8 @@ TEST_CASE("Rigid cylinder on springs in water: periods against the two-degree-of
   // nearest the bending modes).
   const TwoDof s;
   const reference::UniformCylinder ref(a, d, rho_w, g);
-  AnalysisOptions ao;
-  ao.external = HydroLevel::Trefftz;
-  ao.internal = HydroLevel::Trefftz;
-  const EigenAnalysis an(rigid_cylinder(), ao);
+  const auto wet = wet_analysis();
+  const EigenAnalysis& an = *wet;
   const auto modes = an.structural_modes(2);
   for (int j = 0; j < 2; ++j) {
     double omega = modes[j].omega;  // a start only: the closed form iterates to its own fixed point
@@ -124,10 +142,8 @@ TEST_CASE("Rigid cylinder on springs in waves: tip and base loads against the cl
   // rigid-tower approximation) moves it by ~2 x 1000 x 1.1e-8 (measured 1.65e-5).
   const TwoDof s;
   const reference::UniformCylinder ref(a, d, rho_w, g);
-  AnalysisOptions ao;
-  ao.external = HydroLevel::Trefftz;
-  ao.internal = HydroLevel::Trefftz;
-  const EigenAnalysis an(rigid_cylinder(), ao);
+  const auto wet = wet_analysis();
+  const EigenAnalysis& an = *wet;
   const double w1 = an.structural_modes(1)[0].omega;
   Eigen::VectorXd omega(5);
   omega << 0.25, 0.9 * w1, w1, 1.2, 2.0;
@@ -135,11 +151,7 @@ TEST_CASE("Rigid cylinder on springs in waves: tip and base loads against the cl
   REQUIRE(r.base_loads);
   for (int k = 0; k < omega.size(); ++k) {
     const double w = omega(k);
-    const auto c = ref.coefficients(w, kModes);
-    const Eigen::Vector2cd X(ref.maccamy_fuchs_force(w, kModes[0]), ref.maccamy_fuchs_force(w, kModes[1]));
-    const Eigen::Matrix2cd Z =
-        s.K.cast<cd>() - w * w * (s.M + c.added_mass).cast<cd>() - cd(0.0, w) * c.damping.cast<cd>();
-    const Eigen::Vector2cd q = Z.partialPivLu().solve(X);
+    const Eigen::Vector2cd q = closed_form_response(s, ref, w);
     INFO("omega = " << w << ": tip " << r.tip(k) << " vs " << q(0) + L * q(1) << ", shear " << r.base_shear(k)
                     << " vs " << s.k2 * q(0) << ", moment " << r.overturning_moment(k) << " vs "
                     << s.k4 * q(1));
@@ -166,10 +178,8 @@ TEST_CASE("Rigid cylinder on springs in waves: section loads along the tower aga
   // ~3e-7, the rigid-tower approximation ~1e-7; measured <= 3.7e-7 (the shear 1 m below the surface).
   const TwoDof s;
   const reference::UniformCylinder ref(a, d, rho_w, g);
-  AnalysisOptions ao;
-  ao.external = HydroLevel::Trefftz;
-  ao.internal = HydroLevel::Trefftz;
-  const EigenAnalysis an(rigid_cylinder(), ao);
+  const auto wet = wet_analysis();
+  const EigenAnalysis& an = *wet;
   Eigen::VectorXd omega(3);
   omega << 0.3, 0.9, 1.6;
   ResponseOptions ro;
@@ -178,11 +188,7 @@ TEST_CASE("Rigid cylinder on springs in waves: section loads along the tower aga
   const double m = rho_s * kPi * (a * a - ri * ri), h = L + zcp;
   for (int k = 0; k < omega.size(); ++k) {
     const double w = omega(k), w2 = w * w;
-    const auto c = ref.coefficients(w, kModes);
-    const Eigen::Vector2cd X(ref.maccamy_fuchs_force(w, kModes[0]), ref.maccamy_fuchs_force(w, kModes[1]));
-    const Eigen::Matrix2cd Z =
-        s.K.cast<cd>() - w2 * (s.M + c.added_mass).cast<cd>() - cd(0.0, w) * c.damping.cast<cd>();
-    const Eigen::Vector2cd q = Z.partialPivLu().solve(X);
+    const Eigen::Vector2cd q = closed_form_response(s, ref, w);
     const cd u = q(0), th = q(1);
     const double kw = reference::detail::propagating_root(w2 / g, d);
     for (std::size_t i = 0; i < ro.heights.size(); ++i) {
@@ -256,13 +262,9 @@ TEST_CASE("Rigid cylinder in a regular wave: the time-domain steady state agains
   INFO(sim.err);
   REQUIRE(sim.code == 0);
   const reference::UniformCylinder ref(a, d, rho_w, g);
-  const auto c = ref.coefficients(w, kModes);
-  const Eigen::Vector2cd X(ref.maccamy_fuchs_force(w, kModes[0]), ref.maccamy_fuchs_force(w, kModes[1]));
   Eigen::Matrix2d C;
   C << c11, 0.0, 0.0, c55;
-  const Eigen::Matrix2cd Z =
-      s.K.cast<cd>() - w * w * (s.M + c.added_mass).cast<cd>() - cd(0.0, w) * (c.damping + C).cast<cd>();
-  const Eigen::Vector2cd q = Z.partialPivLu().solve(X);
+  const Eigen::Vector2cd q = closed_form_response(s, ref, w, C);
   Hdf5Reader f((dir / "wave.h5").string());
   const auto t = f.read("/time");
   const double start = t.back() - period * std::floor(t.back() / 3 / period);
