@@ -235,6 +235,9 @@ TEST_CASE("a Monte Carlo sample depends only on (seed, index)", "[campaign]") {
 
 TEST_CASE("campaign CLI: -j, shards + merge, MPI ranks and resume give the serial file bit for bit",
           "[campaign]") {
+  // A clean folder: a journal left by an earlier build's run has another campaign key (the software
+  // version is part of it) and would be refused, rightly.
+  fs::remove_all(cli_run::work_dir("campaign_determinism"));
   const fs::path dir = cli_run::work_dir("campaign_determinism");
   const fs::path file = write_file(dir / "small.toml", small_campaign(false));
   auto run = [&](const std::string& out, std::vector<std::string> args) {

@@ -98,9 +98,19 @@ Mode EigenAnalysis::finish_mode(const Eigen::VectorXd& b, const Eigen::VectorXd&
   m.iterations = iterations;
   // Scale: max |W| = 1 m on a fine grid, W(L) >= 0.
   const double L = model_.tower.length;
+  constexpr int kGrid = 2000;
+  std::call_once(scale_grid_once_, [&] {
+    scale_grid_.resize(kGrid + 1, basis_.size());
+    Eigen::VectorXd v, d1, d2;
+    for (int i = 0; i <= kGrid; ++i) {
+      basis_.evaluate_all(L * i / kGrid, v, d1, d2);
+      scale_grid_.row(i) = v.transpose();
+    }
+  });
+  const Eigen::VectorXd W = scale_grid_ * b;
   double wmax = 0, wsign = 1;
-  for (int i = 0; i <= 2000; ++i) {
-    const double w = basis_.deflection(b, L * i / 2000.0);
+  for (int i = 0; i <= kGrid; ++i) {
+    const double w = W(i);
     if (std::abs(w) > wmax) wmax = std::abs(w), wsign = w;
   }
   double scale = wmax > 0 ? 1.0 / wmax : 1.0;

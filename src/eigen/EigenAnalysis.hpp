@@ -4,6 +4,7 @@
 // the natural sloshing periods (63), the coupled structure-sloshing periods (58) and the heave periods (40).
 #include <Eigen/Dense>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,11 @@ class EigenAnalysis {
   BeamBasis basis_;
   SloshingModes sloshing_;
   StructuralMatrices structure_;
+  /// The basis at finish_mode's scaling grid z_i = L i / 2000 (2001 x Q), built on first use: every mode
+  /// is scaled to max |W| = 1 on it, and evaluating the basis there once per mode was a third of a warm
+  /// eigen-analysis.
+  mutable std::once_flag scale_grid_once_;
+  mutable Eigen::MatrixXd scale_grid_;
   std::shared_ptr<const HydroDatabase> hydro_;
 };
 

@@ -183,6 +183,38 @@ TowerGeometry::TowerGeometry(const Model& model) : model_(model) {
                               d.quadrature_max_piece);
     liquid_mass_ = t.liquid_density * ql.integrate([&](double z) { return inner_area(z); });
   }
+  mass_above_ = table_above(t.length, [&](double s) { return mass_per_length(s); });
+  if (model.has_liquid())
+    liquid_above_ = table_above(t.inner_liquid_level, [&](double s) { return inner_area(s); });
+  if (model.has_sea())
+    sea_above_ = table_above(model.environment.sea_depth, [&](double s) { return outer_area(s); });
+}
+
+std::vector<double> TowerGeometry::table_above(double top, const std::function<double(double)>& f) const {
+  // from[j] = int over [breaks_[j], top] as composite_gauss(breaks_[j], top, breaks_) splits it: pieces
+  // between the breakpoints inside (b_j + 1e-12, top - 1e-12), each subdivided as that function does.
+  const auto& d = model_.discretisation;
+  std::vector<double> from(breaks_.size(), 0.0);
+  double above = 0.0, cut = top;  // the integral over [cut, top]
+  for (std::size_t j = breaks_.size(); j-- > 0;) {
+    const double b = breaks_[j];
+    if (!(b < top - 1e-12)) continue;
+    above += composite_gauss(b, cut, {}, d.quadrature_points, d.quadrature_max_piece).integrate(f);
+    from[j] = above, cut = b;
+  }
+  return from;
+}
+
+double TowerGeometry::integral_above(const std::vector<double>& from, double top,
+                                     const std::function<double(double)>& f, double z) const {
+  if (!(top > z)) return 0.0;
+  const auto& d = model_.discretisation;
+  const auto j =
+      static_cast<std::size_t>(std::upper_bound(breaks_.begin(), breaks_.end(), z + 1e-12) - breaks_.begin());
+  if (j < breaks_.size() && breaks_[j] < top - 1e-12)
+    return composite_gauss(z, breaks_[j], {}, d.quadrature_points, d.quadrature_max_piece).integrate(f) +
+           from[j];
+  return composite_gauss(z, top, {}, d.quadrature_points, d.quadrature_max_piece).integrate(f);
 }
 
 double TowerGeometry::density(double z) const {
@@ -261,20 +293,19 @@ double TowerGeometry::weight_above(double z) const {
   const auto& m = model_;
   const auto& t = m.tower;
   const double g = m.environment.gravity;
-  const auto& d = m.discretisation;
-  auto q = composite_gauss(z, t.length, breaks_, d.quadrature_points, d.quadrature_max_piece);
   double n = (m.top_body.mass + point_mass_above(z)) * g +
-             g * q.integrate([&](double s) { return mass_per_length(s); });
+             g * integral_above(
+                     mass_above_, t.length, [&](double s) { return mass_per_length(s); }, z);
   if (m.has_liquid() && z < t.inner_liquid_level) {
     const double a = std::max(z, t.shaft_bottom);
-    auto ql = composite_gauss(a, t.inner_liquid_level, breaks_, d.quadrature_points, d.quadrature_max_piece);
-    n += g * t.liquid_density * ql.integrate([&](double s) { return inner_area(s); });
+    n += g * t.liquid_density *
+         integral_above(
+             liquid_above_, t.inner_liquid_level, [&](double s) { return inner_area(s); }, a);
   }
-  if (m.has_sea() && z < m.environment.sea_depth) {
-    auto qe =
-        composite_gauss(z, m.environment.sea_depth, breaks_, d.quadrature_points, d.quadrature_max_piece);
-    n -= g * m.environment.water_density * qe.integrate([&](double s) { return outer_area(s); });
-  }
+  if (m.has_sea() && z < m.environment.sea_depth)
+    n -= g * m.environment.water_density *
+         integral_above(
+             sea_above_, m.environment.sea_depth, [&](double s) { return outer_area(s); }, z);
   return n;
 }
 

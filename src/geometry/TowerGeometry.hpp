@@ -2,6 +2,7 @@
 // Geometry stage: Model -> R_e(z), R_i(z) (linear spline with C1 smoothing at interior kinks,
 // Appendix C), rho_b(z), E(z), the section properties S_b, I, S_i, S_e (section 2.1) and the
 // effective axial force N(z) of eqs. (20)-(23). Pure functions of z; no basis, no hydrodynamics.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -89,13 +90,20 @@ class TowerGeometry {
   const Model& model() const { return model_; }
 
  private:
-  double weight_above(double z) const;      // the "weight-above" N(z)
+  double weight_above(double z) const;  // the "weight-above" N(z)
+  /// int_z^top f over the composite rule of [z, top] split at the breakpoints (that of composite_gauss),
+  /// from `from`, the integrals over [breaks_[j], top] tabled once: N(z) is asked at every node of the
+  /// structural quadrature, and integrating from z each time made the assembly quadratic in the nodes.
+  double integral_above(const std::vector<double>& from, double top, const std::function<double(double)>& f,
+                        double z) const;
+  std::vector<double> table_above(double top, const std::function<double(double)>& f) const;
   double point_mass_above(double z) const;  // sum of the point masses at heights >= z, kg
   double table_value(const std::vector<double>& column, double z) const;
   const Model& model_;
   PiecewiseQuadratic re_, ri_;
   std::vector<double> breaks_, element_ends_;
   std::string mesh_note_;
+  std::vector<double> mass_above_, liquid_above_, sea_above_;  // integral_above's tables
   double beam_mass_ = 0.0, liquid_mass_ = 0.0;
 };
 
