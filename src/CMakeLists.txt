@@ -16,6 +16,7 @@
 #   loads        basis geometry structure   section loads: soil reactions, E I W''
 #   response     eigen loads             frequency-domain wave response (rao)
 #   scenario     model                   a simulation run's settings
+#   ground       scenario                ground-motion records (AT2, CSV, HDF5) and their response spectra
 #   waves        hydro scenario          wave spectra, components, elevation records, force synthesis
 #   timedomain   core                    kernels, convolution, state-space fit, CVODE/IDA (no tower physics)
 #   statespace   eigen scenario timedomain waves   the truncated modal ODE (+ the wave input)
@@ -53,6 +54,7 @@ monotower_stage(eigen STAGES hydro structure)
 monotower_stage(loads STAGES basis geometry structure)
 monotower_stage(response STAGES eigen loads)
 monotower_stage(scenario STAGES model)
+monotower_stage(ground STAGES scenario PACKAGES hdf5::hdf5_cpp hdf5::hdf5)
 monotower_stage(waves STAGES hydro scenario PACKAGES PkgConfig::FFTW3 hdf5::hdf5_cpp hdf5::hdf5)
 monotower_stage(timedomain STAGES core PACKAGES SUNDIALS::cvode SUNDIALS::ida fmt::fmt)
 monotower_stage(statespace STAGES eigen loads scenario timedomain waves PACKAGES PkgConfig::FFTW3)
@@ -74,7 +76,7 @@ target_compile_definitions(mt_core PUBLIC MONOTOWER_VERSION="${PROJECT_VERSION}"
 
 # Everything the executable and the tests link.
 add_library(monotower_core INTERFACE)
-target_link_libraries(monotower_core INTERFACE mt_campaign mt_response)
+target_link_libraries(monotower_core INTERFACE mt_campaign mt_response mt_ground)
 
 # The allowed dependencies, for tools/check_layering.py.
 get_property(layers GLOBAL PROPERTY MONOTOWER_LAYERS)
