@@ -19,7 +19,7 @@
 #   ground       scenario                ground-motion records (AT2, CSV, HDF5) and their response spectra
 #   waves        hydro scenario          wave spectra, components, elevation records, force synthesis
 #   timedomain   core                    kernels, convolution, state-space fit, CVODE/IDA (no tower physics)
-#   statespace   eigen scenario timedomain waves   the truncated modal ODE (+ the wave input)
+#   statespace   eigen scenario timedomain waves ground   the truncated modal ODE (+ the wave and ground input)
 #   exchange     eigen timedomain        the database in the DOFs of WAMIT/BEMIO/Capytaine files (rigid 6 +
 #                                        generalised modes, K(t)), the foreign tables and the comparison (issue 22)
 #   output       statespace exchange     HDF5/CSV/JSON writers (write, never compute)
@@ -57,7 +57,7 @@ monotower_stage(scenario STAGES model)
 monotower_stage(ground STAGES scenario PACKAGES hdf5::hdf5_cpp hdf5::hdf5)
 monotower_stage(waves STAGES hydro scenario PACKAGES PkgConfig::FFTW3 hdf5::hdf5_cpp hdf5::hdf5)
 monotower_stage(timedomain STAGES core PACKAGES SUNDIALS::cvode SUNDIALS::ida fmt::fmt)
-monotower_stage(statespace STAGES eigen loads scenario timedomain waves PACKAGES PkgConfig::FFTW3)
+monotower_stage(statespace STAGES eigen loads scenario timedomain waves ground PACKAGES PkgConfig::FFTW3)
 monotower_stage(exchange STAGES eigen timedomain)
 monotower_stage(output STAGES statespace exchange PACKAGES hdf5::hdf5_cpp hdf5::hdf5 hdf5::hdf5_hl)
 monotower_stage(spectral STAGES output PACKAGES PkgConfig::FFTW3)

@@ -13,6 +13,7 @@
 #include "eigen/DiscretisationError.hpp"
 #include "eigen/EigenAnalysis.hpp"
 #include "eigen/HeaveEigen.hpp"
+#include "output/GroundOutput.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/HydroCache.hpp"
 #include "output/LoadsOutput.hpp"
@@ -22,6 +23,7 @@
 #include "scenario/ScenarioLimits.hpp"
 #include "spectral/VerificationFile.hpp"
 #include "statespace/BaseLoads.hpp"
+#include "statespace/GroundMotionInput.hpp"
 #include "statespace/IntegratorChoice.hpp"
 #include "statespace/SectionLoadHistory.hpp"
 #include "statespace/TimeDomainModel.hpp"
@@ -75,10 +77,14 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
       waves::plan_waves(sc.waves, sc.model, name_of(sc.simulation.radiation, kRadiationNames),
                         sc.simulation.duration, sc.simulation.sample_interval);
   for (const auto& w : wave_plan.warnings) std::cerr << "warning: " << w << "\n";
+  // [earthquake] (issue 20): the record read, prepared and checked before the heavy work.
+  GroundInput ground_input = plan_ground_motion(sc);
+  for (const auto& w : ground_input.warnings) std::cerr << "warning: " << w << "\n";
   EigenAnalysis an(sc.model, opt, std::move(hydro));
   if (sc.waves.kind != WaveKind::None && sc.waves.excitation == WaveExcitationKind::Trefftz)
     an.hydro().require_excitation(sc.source_file, "waves.excitation");
   TimeDomainModel td = build_time_domain(an, sc);
+  add_ground_motion(td, an, sc, ground_input);  // [earthquake]: the a_g load channel (issue 20)
   const int reported_modes = std::min(td.modes, 12);
   std::vector<Mode> coupled = an.coupled_modes(reported_modes);
   std::vector<double> coupled_errors;  // DiscretisationError.hpp
@@ -125,7 +131,8 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
   const BaseLoadRecord base_loads = record_base_loads(base_rows, res);
   // [section_loads] heights: equilibrium of the part above (statespace/SectionLoadHistory), with the
   // hydrodynamic loads above a wet height from the samples (statespace/WetSectionHistory).
-  const SectionLoadRows section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
+  SectionLoadRows section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
+  add_ground_section_rows(section_rows, ground_input, an.geometry(), an.basis());  // [earthquake]
   SectionLoadRecord section_loads = record_section_loads(section_rows, td.system, res);
   std::vector<std::string> wet_notes;
   add_wet_section_loads(an, sc, td, sc.waves.kind != WaveKind::None ? &wave_plan : nullptr, res,
@@ -139,10 +146,12 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
               "discretisation (" +
                   richer_text + ")");
   };
+  const GroundRunRecord ground_record = record_ground(td, ground_input, res.samples);  // [earthquake]
   std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) {
     write_base_loads(f, base_rows, base_loads);
     write_section_loads(f, section_rows, section_loads);
     write_errors(f);
+    if (ground_input.column >= 0) write_ground_output(f, ground_input, ground_record);  // [earthquake]
   };
   if (wave_history) {
     auto wave_record = std::make_shared<WaveRunRecord>(
@@ -169,6 +178,10 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
     std::cout << fmt::format("{}: {} samples to t = {:.3f} s, {} retained modes, radiation {}, {} -> {}\n",
                              sc.name, rec.time.size(), res.last_good_time, td.modes,
                              name_of(sim.radiation, kRadiationNames), res.stats.describe(), sc.output_file);
+  if (report && ground_input.column >= 0)  // [earthquake] (issue 20): the peaks and their times
+    for (const auto& l :
+         ground_peak_lines(ground_record, res.samples, base_loads, section_loads, section_rows.heights))
+      std::cout << l << "\n";
   if (report && ge.available) {
     std::cout << fmt::format(
         "global error against the exact propagator: {:.3g} of the peak tip displacement ({} sample times)\n",

@@ -14,7 +14,7 @@
 
 namespace monotower {
 namespace {
-const std::set<std::string>& scenario_schema() {
+const std::set<std::string>& scenario_schema_base() {
   static const std::set<std::string> keys = {
       "name",
       "model",
@@ -81,6 +81,15 @@ const std::set<std::string>& scenario_schema() {
       "waves.dataset",
       "waves.sample_rate",
   };
+  return keys;
+}
+
+const std::set<std::string>& scenario_schema() {
+  static const std::set<std::string> keys = [] {
+    std::set<std::string> k = scenario_schema_base();
+    for (const auto& e : earthquake_keys()) k.insert(e.key);  // [earthquake]: its one table (issue 20)
+    return k;
+  }();
   return keys;
 }
 
@@ -208,7 +217,8 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
     }
   }
 
-  s.waves = read_wave_settings(r, path);  // [waves] (scenario/WaveSettings.cpp)
+  s.waves = read_wave_settings(r, path);             // [waves] (scenario/WaveSettings.cpp)
+  s.earthquake = read_earthquake_settings(r, path);  // [earthquake] (scenario/EarthquakeSettings.cpp)
 
   // [simulation]
   auto& sim = s.simulation;

@@ -7,6 +7,7 @@
 #include "core/OptionNames.hpp"
 #include "model/Model.hpp"
 #include "model/ModelFile.hpp"
+#include "scenario/EarthquakeSettings.hpp"
 #include "scenario/WaveSettings.hpp"
 
 namespace monotower {
@@ -94,6 +95,7 @@ struct Scenario {
   std::vector<Load> loads;
   std::vector<double> section_heights;  // [section_loads] heights, m, 0..L (wet ones: WetSectionHistory)
   WaveSettings waves;                   // [waves] (kind None when absent)
+  EarthquakeSettings earthquake;        // [earthquake] (issue 20; present = false when absent)
   SimulationSettings simulation;
   DampingSettings damping;
   std::string output_file;  // default output/<name>.h5

@@ -1,0 +1,40 @@
+// The /ground group of an earthquake run; see GroundOutput.hpp.
+#include "output/GroundOutput.hpp"
+
+namespace monotower {
+
+void write_ground_output(Hdf5File& f, const GroundInput& g, const GroundRunRecord& r) {
+  f.write("/ground/acceleration", r.acceleration, "m/s^2",
+          "horizontal ground acceleration a_g(t) at the samples (the prepared record, linear between its own "
+          "samples)");
+  f.write("/ground/velocity", r.velocity, "m/s",
+          "ground velocity, exact integral of the piecewise-linear a_g");
+  f.write("/ground/displacement", r.displacement, "m",
+          "ground displacement u_g, exact double integral of a_g");
+  f.write("/ground/modal_load",
+          std::vector<double>(g.modal_load.data(), g.modal_load.data() + g.modal_load.size()), "kg",
+          "-Phi^T M_h r: the load on each DOF per m/s^2 of a_g");
+  f.write("/tip/absolute_acceleration", r.tip_absolute_acceleration, "m/s^2",
+          "tower-top acceleration in the fixed frame: /tip/acceleration (relative to the ground) + a_g");
+  f.write("/tip/absolute_displacement", r.tip_absolute_displacement, "m",
+          "tower-top displacement in the fixed frame: /tip/displacement (relative) + u_g");
+  f.write(
+      "/energy/ground_work", r.work, "J",
+      "energy input by the ground in the relative frame: int q'^T (-Phi^T M_h r a_g) dt (trapezoid on the "
+      "samples); = kinetic + potential + radiated (and dissipated) of the relative motion");
+  f.attribute(
+      "/ground", "coordinates",
+      "relative to the ground: /tip/displacement, /tip/acceleration, /base, /modal, /loads, /energy/kinetic "
+      "and potential are of the motion relative to the moving seabed; /tip/absolute_* in the fixed frame");
+  f.attribute("/ground", "record", g.source);
+  f.attribute("/ground", "record_dt", g.motion.dt);
+  f.attribute("/ground", "start", g.start);
+  f.attribute("/ground", "scale", g.motion.scale);
+  f.attribute("/ground", "pga", g.motion.pga);
+  f.attribute("/ground", "baseline_c0", g.motion.baseline_c0);
+  f.attribute("/ground", "baseline_c1", g.motion.baseline_c1);
+  f.attribute("/ground", "acoustic_frequency", g.acoustic_frequency);
+  f.attribute("/ground", "acoustic_energy_share", g.acoustic_share);
+}
+
+}  // namespace monotower
