@@ -1,0 +1,249 @@
+// Issue 20, ground motion through the soil: `monotower simulate` with [earthquake] on a rigid tower on springs
+// in air against the two-degree-of-freedom closed form written here (harmonic steady state of the tip, base
+// shear and overturning moment, away from and at resonance, exact propagator and CVODE), the energy balance of
+// the relative motion under a real record, global equilibrium of the section loads, the exact integration of
+// the ground motion and its baseline correction, and the bad-input contract of [earthquake].
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "ground/GroundMotion.hpp"
+#include "output/Hdf5File.hpp"
+#include "support/CliRun.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using cd = std::complex<double>;
+
+// A 60 m tower of 5000 kg/m with a 2e5 kg top body, bending stiffness 4e16 N m^2 (its first flexible mode
+// ~100 times the rocking frequency: rigid to ~1e-4 of the response), on uncoupled base springs and dashpots,
+// in air, without gravity.
+constexpr double kL = 60, kMu = 5000, kTop = 2e5, kK11 = 2.5e9, kK55 = 2.6e11, kC11 = 3e6, kC55 = 1.5e9;
+const char* kRigidModel = R"(name = "rigid tower on springs"
+[environment]
+gravity = 0.0
+sea_depth = 0.0
+[tower]
+length = 60.0
+caisson_height = 1.2
+shaft_bottom = 0.6
+inner_liquid_level = 0.6
+profile = [[0.0, 3.0, 2.97], [60.0, 3.0, 2.97]]
+[tower.sections]
+interpolation = "linear"
+z = [0.0, 60.0]
+mass_per_length = [5000.0, 5000.0]
+bending_stiffness = [4.0e16, 4.0e16]
+[soil]
+base_stiffness = [[2.5e9, 0.0], [0.0, 2.6e11]]
+base_damping = [[3.0e6, 0.0], [0.0, 1.5e9]]
+[top_body]
+mass = 2.0e5
+[discretisation]
+basis = "elements"
+element_degree = 5
+element_max_length = 20.0
+)";
+
+fs::path dir() { return cli_run::work_dir("test_earthquake_files"); }
+
+/// The rigid body W(z) = u + theta z on the springs: M2 x'' + C2 x' + K2 x = -[m, S] a_g with
+/// m = mu L + M_p, S = mu L^2 / 2 + M_p L, I_O = mu L^3 / 3 + M_p L^2 (Chopra, "Dynamics of Structures",
+/// chapter 9, base excitation). Complex amplitudes for a_g = Im(A e^{i w t}).
+struct TwoDof {
+  double m = kMu * kL + kTop, S = kMu * kL * kL / 2 + kTop * kL, I = kMu * kL * kL * kL / 3 + kTop * kL * kL;
+  std::array<cd, 2> response(double w, double A) const {
+    const cd a11 = kK11 - w * w * m + cd(0, w * kC11), a12 = -w * w * S,
+             a22 = kK55 - w * w * I + cd(0, w * kC55);
+    const cd det = a11 * a22 - a12 * a12, f1 = -m * A, f2 = -S * A;
+    return {(f1 * a22 - a12 * f2) / det, (a11 * f2 - a12 * f1) / det};
+  }
+  /// Undamped natural frequencies (rad/s) of det(K2 - w^2 M2) = 0.
+  double first_frequency() const {
+    const double a = m * I - S * S, b = -(kK11 * I + kK55 * m), c = kK11 * kK55;
+    return std::sqrt((-b - std::sqrt(b * b - 4 * a * c)) / (2 * a));
+  }
+};
+
+void write_file(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+/// A scenario on the rigid model with `earthquake` as its [earthquake] table.
+fs::path scenario(const std::string& tag, const std::string& earthquake,
+                  const std::string& integrator = "exact", double duration = 40,
+                  const std::string& extra = "") {
+  write_file(dir() / "rigid.toml", kRigidModel);
+  const fs::path s = dir() / (tag + ".toml");
+  write_file(s, "name = \"" + tag + "\"\nmodel = \"rigid.toml\"\n[simulation]\nduration = " +
+                    std::to_string(duration) + "\nsample_interval = 0.005\nintegrator = \"" + integrator +
+                    "\"\nrtol = 1e-10\nradiation = \"none\"\nmode_count = 2\n" + extra + "[earthquake]\n" +
+                    earthquake);
+  return s;
+}
+
+/// Least-squares fit y = Re(Y) sin(w t) + Im(Y) cos(w t) over t >= from: Y such that y = Im(Y e^{i w t}).
+cd steady_amplitude(const std::vector<double>& t, const std::vector<double>& y, double w, double from) {
+  double ss = 0, sc = 0, cc = 0, ys = 0, yc = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from) continue;
+    const double s = std::sin(w * t[i]), c = std::cos(w * t[i]);
+    ss += s * s, sc += s * c, cc += c * c, ys += y[i] * s, yc += y[i] * c;
+  }
+  const double det = ss * cc - sc * sc;
+  return {(ys * cc - yc * sc) / det, (yc * ss - ys * sc) / det};
+}
+
+}  // namespace
+
+TEST_CASE("harmonic ground motion: a rigid tower on springs against the two-DOF closed form") {
+  // Source: TwoDof above. Tolerance: 0.5 % in amplitude and 1 degree in phase (issue 20); the rigid-body idealisation
+  // itself is good to ~1e-4 here. The record is the sine sampled at 0.005 s, linear between samples: its
+  // fundamental is the sine's times sinc^2(w dt / 2) (the Fourier series of linear interpolation), which the
+  // reference includes. Transients decay as exp(-zeta w t) (zeta ~ 5 %); the fit uses t >= 25 s.
+  const TwoDof body;
+  const double w1 = body.first_frequency(), dt = 0.005;
+  for (const auto& [factor, integrator] :
+       std::vector<std::pair<double, std::string>>{{0.5, "exact"}, {1.0, "exact"}, {1.0, "cvode-bdf"}}) {
+    const double w = factor * w1, A = 0.7;
+    std::string csv = "time [s],acceleration [m/s^2]\n";
+    for (int i = 0; i <= 8000; ++i)
+      csv += std::to_string(i * dt) + "," + std::to_string(A * std::sin(w * i * dt)) + "\n";
+    write_file(dir() / "sine.csv", csv);
+    const fs::path s = scenario("sine", "file = \"sine.csv\"\nbaseline = \"none\"\n", integrator);
+    const fs::path out = dir() / "sine.h5";
+    const cli_run::Run r = cli_run::run("simulate", s, {"-o", out.string()});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("peak |tip absolute acceleration|") != std::string::npos);
+    const monotower::Hdf5Reader f(out.string());
+    const std::vector<double> t = f.read("/time"), tip = f.read("/tip/displacement");
+    const std::vector<double> shear = f.read("/loads/base_shear"),
+                              moment = f.read("/loads/overturning_moment");
+    const double x = std::pow(std::sin(w * dt / 2) / (w * dt / 2), 2);
+    const auto X = body.response(w, A * x);
+    const cd tip_ref = X[0] + kL * X[1];
+    // Soil reactions on the relative base motion: V0 = (k11 + i w c11) u, M0 = (k55 + i w c55) theta.
+    const cd shear_ref = (kK11 + cd(0, w * kC11)) * X[0], moment_ref = (kK55 + cd(0, w * kC55)) * X[1];
+    for (const auto& [name, got, ref] : std::vector<std::tuple<std::string, cd, cd>>{
+             {"tip", steady_amplitude(t, tip, w, 25), tip_ref},
+             {"base shear", steady_amplitude(t, shear, w, 25), shear_ref},
+             {"overturning moment", steady_amplitude(t, moment, w, 25), moment_ref}}) {
+      const double phase = std::arg(got / ref) * 180 / M_PI;
+      INFO(integrator << " w = " << factor << " w1, " << name << ": |got| = " << std::abs(got)
+                      << ", |ref| = " << std::abs(ref) << ", phase difference " << phase << " deg");
+      CHECK(std::abs(std::abs(got) / std::abs(ref) - 1) < 0.005);
+      CHECK(std::abs(phase) < 1.0);
+    }
+  }
+}
+
+TEST_CASE("a real record: energy balance and global equilibrium of the relative motion") {
+  // Kobe 1995 Nishi-Akashi 090 (tests/data/records), target PGA 3 m/s^2, linear baseline.
+  // Energy (issue 20): the ground's work on the relative motion = kinetic + potential + dissipated (no sea:
+  // nothing radiated); both sides are trapezoid integrals on the 0.005-s samples, error O((w h)^2 / 12) ~ 3e-4
+  // of the energy at the rocking frequency (~15 rad/s); tolerance 2e-3 of the peak work.
+  // Equilibrium: at z = 0 the section loads (inertia of the whole tower on its absolute acceleration) equal the
+  // soil reactions (base shear, overturning moment): exactly in the full system; with 2 retained modes the part
+  // of the load on the dropped (flexible, ~100 times stiffer) modes is left out, measured 6e-5 of the peaks
+  // (2026-12-23); tolerance 5e-4 (a wrong rigid-inertia row, e.g. without the top body, is off by ~0.5).
+  const fs::path rec = fs::path(MONOTOWER_SOURCE_DIR) / "tests/data/records/NIS090.AT2";
+  const fs::path s = scenario("kobe", "file = \"" + rec.string() + "\"\ntarget_pga = 3.0\n", "exact", 41.0,
+                              "[section_loads]\nheights = [0.0, 30.0]\n");
+  const fs::path out = dir() / "kobe.h5";
+  const cli_run::Run r = cli_run::run("simulate", s, {"-o", out.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const monotower::Hdf5Reader f(out.string());
+  const auto work = f.read("/energy/ground_work"), kin = f.read("/energy/kinetic"),
+             pot = f.read("/energy/potential"), dis = f.read("/energy/radiated");
+  double peak = 0, residual = 0;
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    peak = std::max(peak, std::abs(work[i]));
+    residual = std::max(residual, std::abs(work[i] - kin[i] - pot[i] - dis[i]));
+  }
+  INFO("energy residual " << residual << " J of peak work " << peak << " J");
+  CHECK(residual < 2e-3 * peak);
+  CHECK(f.units("/energy/ground_work") == "J");
+  CHECK(f.units("/ground/acceleration") == "m/s^2");
+  CHECK(f.units("/ground/velocity") == "m/s");
+  CHECK(f.units("/ground/displacement") == "m");
+  double pga = 0;
+  for (double a : f.read("/ground/acceleration")) pga = std::max(pga, std::abs(a));
+  CHECK(pga <=
+        3.0 * (1 + 1e-12));  // the samples of the run lie on the record's (both 0.01-s grids hold them)
+  CHECK(pga == Approx(3.0).epsilon(1e-12));
+  const Eigen::MatrixXd sec_v = f.read_matrix("/loads/section_shear"),
+                        sec_m = f.read_matrix("/loads/section_moment");
+  const auto base_v = f.read("/loads/base_shear"), base_m = f.read("/loads/overturning_moment");
+  double pv = 0, pm = 0, ev = 0, em = 0;
+  for (std::size_t i = 0; i < base_v.size(); ++i) {
+    pv = std::max(pv, std::abs(base_v[i])), pm = std::max(pm, std::abs(base_m[i]));
+    ev = std::max(ev, std::abs(sec_v(static_cast<Eigen::Index>(i), 0) - base_v[i]));
+    em = std::max(em, std::abs(sec_m(static_cast<Eigen::Index>(i), 0) - base_m[i]));
+  }
+  INFO("section z = 0 against the soil reactions: shear " << ev << " of " << pv << ", moment " << em << " of "
+                                                          << pm);
+  CHECK(ev < 5e-4 * pv);
+  CHECK(em < 5e-4 * pm);
+}
+
+TEST_CASE("ground motion: exact integration and the linear baseline") {
+  // v and d of a piecewise-linear acceleration: a(t) = t (one ramp) gives v = t^2 / 2, d = t^3 / 6 exactly.
+  monotower::ground::GroundRecord rec;
+  rec.dt = 0.1;
+  for (int i = 0; i <= 20; ++i) rec.acceleration.push_back(0.1 * i);
+  rec.source = "ramp";
+  const auto m = monotower::ground::prepare_ground_motion(rec, {});
+  for (int i = 0; i <= 20; ++i) {
+    const double t = 0.1 * i;
+    CHECK(m.velocity[i] == Approx(t * t / 2).margin(1e-14));
+    CHECK(m.displacement[i] == Approx(t * t * t / 6).margin(1e-14));
+  }
+  const auto mid = monotower::ground::ground_at(m, 1.0, 1.0 + 0.55);  // between samples, start at 1 s
+  CHECK(mid.acceleration == Approx(0.55).margin(1e-14));
+  CHECK(mid.velocity == Approx(0.55 * 0.55 / 2).margin(1e-14));
+  CHECK(mid.displacement == Approx(std::pow(0.55, 3) / 6).margin(1e-14));
+  // Linear baseline: a constant offset c plus a ramp is removed entirely (a = c0 + c1 t is the fitted line,
+  // so the corrected record of a pure line is zero); and the corrected velocity is orthogonal to t and t^2/2.
+  monotower::ground::GroundMotionSettings lin;
+  lin.baseline = monotower::BaselineCorrection::Linear;
+  monotower::ground::GroundRecord line = rec;
+  for (std::size_t i = 0; i < line.acceleration.size(); ++i) line.acceleration[i] = 0.3 - 0.05 * 0.1 * i;
+  const auto flat = monotower::ground::prepare_ground_motion(line, lin);
+  for (double a : flat.acceleration) CHECK(std::abs(a) < 1e-13);
+  monotower::ground::GroundRecord wavy = rec;
+  for (std::size_t i = 0; i < wavy.acceleration.size(); ++i) wavy.acceleration[i] = std::sin(0.7 * i) + 0.2;
+  const auto c = monotower::ground::prepare_ground_motion(wavy, lin);
+  double p0 = 0, p1 = 0, norm = 0;
+  for (std::size_t i = 0; i < c.velocity.size(); ++i) {
+    const double t = 0.1 * i;
+    p0 += c.velocity[i] * t, p1 += c.velocity[i] * t * t / 2, norm += std::abs(c.velocity[i]) * t * t;
+  }
+  CHECK(std::abs(p0) < 1e-12 * norm);
+  CHECK(std::abs(p1) < 1e-12 * norm);
+}
+
+TEST_CASE("bad [earthquake] input is refused in one line with exit 2") {
+  const fs::path rec = fs::path(MONOTOWER_SOURCE_DIR) / "tests/data/records/NIS090.AT2";
+  const std::string file = "file = \"" + rec.string() + "\"\n";
+  cli_run::check_bad_input("simulate", scenario("vertical", file + "vertical_file = \"v.AT2\"\n"),
+                           {"earthquake.vertical_file", "vertical ground motion is not supported"});
+  cli_run::check_bad_input("simulate", scenario("both", file + "scale = 2.0\ntarget_pga = 3.0\n"),
+                           {"earthquake.target_pga", "not both"});
+  cli_run::check_bad_input("simulate", scenario("baseline", file + "baseline = \"quadratic\"\n"),
+                           {"earthquake.baseline", "quadratic"});
+  cli_run::check_bad_input("simulate", scenario("missing", "file = \"absent.AT2\"\n"),
+                           {"earthquake.file", "absent.AT2", "cannot be read"});
+  cli_run::check_bad_input(
+      "simulate", scenario("wet", file, "exact", 10, "[section_loads]\nheights = [30.0]\n"),
+      {"section_loads.heights", "dry heights only"},
+      {"--set", "model.environment.sea_depth=40", "--set", "model.environment.gravity=9.81"});
+  cli_run::check_bad_input("simulate", scenario("memory", file, "cvode-bdf", 10, ""),
+                           {"simulation.radiation", "frozen"},
+                           {"--set", "model.environment.sea_depth=40", "--set",
+                            "model.environment.gravity=9.81", "--set", "simulation.radiation=convolution"});
+}
