@@ -176,6 +176,17 @@ TEST_CASE("a real record: energy balance and global equilibrium of the relative 
   CHECK(pga <=
         3.0 * (1 + 1e-12));  // the samples of the run lie on the record's (both 0.01-s grids hold them)
   CHECK(pga == Approx(3.0).epsilon(1e-12));
+  // Floor spectrum: PSA tends to the peak floor acceleration as T -> 0 (Chopra, section 6.6: a rigid oscillator
+  // moves with its base); at 0.01 s, against a deck response whose energy lies below 10 Hz: within 1 %.
+  double deck_peak = 0;
+  for (double a : f.read("/deck/absolute_acceleration")) deck_peak = std::max(deck_peak, std::abs(a));
+  const auto fp = f.read("/floor_spectrum/period"), fz = f.read("/floor_spectrum/damping"),
+             fa = f.read("/floor_spectrum/psa");
+  REQUIRE(fp.size() == 200);
+  CHECK(fp.front() == Approx(0.01));
+  CHECK(fz.front() == 0.02);
+  CHECK(fa.front() == Approx(deck_peak).epsilon(0.01));
+  CHECK(f.units("/floor_spectrum/psa") == "m/s^2");
   const Eigen::MatrixXd sec_v = f.read_matrix("/loads/section_shear"),
                         sec_m = f.read_matrix("/loads/section_moment");
   const auto base_v = f.read("/loads/base_shear"), base_m = f.read("/loads/overturning_moment");

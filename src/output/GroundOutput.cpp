@@ -22,6 +22,24 @@ void write_ground_output(Hdf5File& f, const GroundInput& g, const GroundRunRecor
       "/energy/ground_work", r.work, "J",
       "energy input by the ground in the relative frame: int q'^T (-Phi^T M_h r a_g) dt (trapezoid on the "
       "samples); = kinetic + potential + radiated (and dissipated) of the relative motion");
+  f.write("/deck/acceleration", r.deck_acceleration, "m/s^2",
+          "acceleration of the top body's centre of gravity (z_Cp above the top) relative to the ground");
+  f.write("/deck/absolute_acceleration", r.deck_absolute_acceleration, "m/s^2",
+          "deck acceleration in the fixed frame: /deck/acceleration + a_g (the floor motion for equipment)");
+  if (!r.floor_spectrum.empty()) {
+    std::vector<double> c[5];
+    for (const auto& row : r.floor_spectrum) {
+      c[0].push_back(row.period), c[1].push_back(row.damping), c[2].push_back(row.psa);
+      c[3].push_back(row.psv), c[4].push_back(row.sd);
+    }
+    const std::string of =
+        " of /deck/absolute_acceleration (floor response spectrum), one row per period and damping";
+    f.write("/floor_spectrum/period", c[0], "s", "oscillator period" + of);
+    f.write("/floor_spectrum/damping", c[1], "1", "fraction of critical damping" + of);
+    f.write("/floor_spectrum/psa", c[2], "m/s^2", "pseudo-spectral acceleration" + of);
+    f.write("/floor_spectrum/psv", c[3], "m/s", "pseudo-spectral velocity" + of);
+    f.write("/floor_spectrum/sd", c[4], "m", "spectral displacement" + of);
+  }
   f.attribute(
       "/ground", "coordinates",
       "relative to the ground: /tip/displacement, /tip/acceleration, /base, /modal, /loads, /energy/kinetic "

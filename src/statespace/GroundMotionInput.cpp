@@ -68,6 +68,7 @@ GroundInput plan_ground_motion(const Scenario& sc) {
   s.target_pga = e.target_pga;
   g.motion = ground::prepare_ground_motion(rec, s);
   g.source = e.file;
+  g.deck_offset = model.top_body.centre_of_gravity;
   g.start = e.start;
   if (model.has_sea()) {
     // The incompressible far field fails near the water column's first acoustic resonance c / (4 d).
@@ -168,11 +169,23 @@ GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& g,
     r.displacement.push_back(a.displacement);
     r.tip_absolute_acceleration.push_back(td.tip_displacement.dot(s.qdd) + a.acceleration);
     r.tip_absolute_displacement.push_back(td.tip_displacement.dot(s.q) + a.displacement);
+    r.deck_acceleration.push_back(td.tip_displacement.dot(s.qdd) +
+                                  g.deck_offset * td.tip_rotation.dot(s.qdd));
+    r.deck_absolute_acceleration.push_back(r.deck_acceleration.back() + a.acceleration);
     const double power = s.qd.dot(g.modal_load) * a.acceleration;
     if (j > 0) work += 0.5 * (power + prev_power) * (s.t - samples[j - 1].t);
     prev_power = power;
     r.work.push_back(work);
   }
+  // Floor spectra need uniform samples (a run stopped early, or with extra sample times, gets none).
+  const double h = samples.size() > 1 ? samples[1].t - samples[0].t : 0;
+  bool uniform = samples.size() >= ground::kMinRecordSamples && h > 0;
+  for (std::size_t j = 1; uniform && j < samples.size(); ++j)
+    uniform = std::abs(samples[j].t - samples[j - 1].t - h) <= 1e-9 * h;
+  if (uniform)
+    r.floor_spectrum = ground::response_spectrum(
+        r.deck_absolute_acceleration, h, ground::log_spaced_periods(0.01, 10.0, 100),
+        std::vector<double>(std::begin(kFloorDampings), std::end(kFloorDampings)));
   return r;
 }
 
@@ -194,6 +207,9 @@ std::vector<std::string> ground_peak_lines(const GroundRunRecord& g, const std::
       "ground displacement", "m", [&](std::size_t j) { return g.displacement[j]; }, n);
   peak(
       "tip absolute acceleration", "m/s^2", [&](std::size_t j) { return g.tip_absolute_acceleration[j]; }, n);
+  peak(
+      "deck absolute acceleration", "m/s^2", [&](std::size_t j) { return g.deck_absolute_acceleration[j]; },
+      n);
   peak(
       "tip displacement (relative)", "m",
       [&](std::size_t j) { return g.tip_absolute_displacement[j] - g.displacement[j]; }, n);

@@ -19,6 +19,7 @@
 
 #include "eigen/EigenAnalysis.hpp"
 #include "ground/GroundMotion.hpp"
+#include "ground/ResponseSpectrum.hpp"
 #include "scenario/Scenario.hpp"
 #include "statespace/BaseLoads.hpp"
 #include "statespace/SectionLoadHistory.hpp"
@@ -27,12 +28,13 @@
 namespace monotower {
 
 struct GroundInput {
-  std::string source;             ///< the record file
-  ground::GroundMotion motion;    ///< prepared record (baseline, scale), on its own sample grid
-  double start = 0;               ///< s, simulation time of the first sample
-  Eigen::VectorXd rigid;          ///< r over (b, beta): the unit rigid translation (beta part 0)
-  Eigen::VectorXd modal_load;     ///< -Phi^T M_h r over the DOFs: the load per m/s^2 of a_g
-  Eigen::Index column = -1;       ///< load column of a_g in td.system.F
+  std::string source;           ///< the record file
+  ground::GroundMotion motion;  ///< prepared record (baseline, scale), on its own sample grid
+  double start = 0;             ///< s, simulation time of the first sample
+  Eigen::VectorXd rigid;        ///< r over (b, beta): the unit rigid translation (beta part 0)
+  Eigen::VectorXd modal_load;   ///< -Phi^T M_h r over the DOFs: the load per m/s^2 of a_g
+  Eigen::Index column = -1;     ///< load column of a_g in td.system.F
+  double deck_offset = 0;       ///< m, z_Cp: the top body's centre of gravity above the tower top (the deck)
   double acoustic_frequency = 0;  ///< Hz, c / (4 d) of the sea-water column (0 without sea)
   double acoustic_share = 0;      ///< share of the record's energy within a factor 1.25 of it
   std::vector<std::string> warnings;
@@ -57,8 +59,15 @@ struct GroundRunRecord {
   std::vector<double> acceleration, velocity, displacement;  ///< ground: m/s^2, m/s, m
   std::vector<double> tip_absolute_acceleration;             ///< m/s^2: tip (relative) + a_g
   std::vector<double> tip_absolute_displacement;             ///< m: tip (relative) + u_g
+  std::vector<double> deck_acceleration;           ///< m/s^2, relative: W''(L) + z_Cp W'''(L) of the samples
+  std::vector<double> deck_absolute_acceleration;  ///< m/s^2: deck_acceleration + a_g
   std::vector<double> work;  ///< J: int q'^T (-Phi^T M_h r a_g) dt (trapezoid on the samples): energy input
+  /// Floor response spectra of deck_absolute_acceleration (the samples taken as a record, linear between
+  /// them; ground/ResponseSpectrum): 100 periods 0.01-10 s (log), dampings kFloorDampings. Empty when the
+  /// samples are not uniform.
+  std::vector<ground::SpectrumRow> floor_spectrum;
 };
+inline constexpr double kFloorDampings[] = {0.02, 0.05};
 GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& input,
                               const std::vector<Sample>& samples);
 
