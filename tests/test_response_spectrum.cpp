@@ -230,3 +230,38 @@ TEST_CASE("response-spectrum writes the CSV and HDF5 tables with units") {
   }
   CHECK(rows == 6);
 }
+
+TEST_CASE("synthetic-record: the seed fixes the record and its spectrum matches the stated target") {
+  // Source of the target: the closed-form shape of ground/SyntheticRecord.hpp (written again here, not read
+  // from src/). The PSA is computed at periods between the generator's control periods; tolerance 15 % over
+  // 0.07-3 s (spectrum matching corrects at the control periods only; 8 % measured there).
+  const fs::path dir = cli_run::work_dir("test_response_spectrum_files");
+  const fs::path a = dir / "syn_a.csv", b = dir / "syn_b.csv", c = dir / "syn_c.csv";
+  auto make = [](const fs::path& out, const std::string& seed) {
+    const std::string cmd = "'" + std::string(MONOTOWER_BINARY) + "' synthetic-record -o '" + out.string() +
+                            "' --seed " + seed + " --duration 30 > /dev/null";
+    return std::system(cmd.c_str());
+  };
+  REQUIRE(make(a, "7") == 0);
+  REQUIRE(make(b, "7") == 0);
+  REQUIRE(make(c, "8") == 0);
+  CHECK(cli_run::read_file(a) == cli_run::read_file(b));
+  CHECK(cli_run::read_file(a) != cli_run::read_file(c));
+  ground::RecordRequest q;
+  q.file = a.string();
+  const ground::GroundRecord r = ground::read_ground_record(q);
+  CHECK(r.dt == 0.01);
+  CHECK(r.acceleration.size() == 3001);
+  const double pga = 0.15 * 9.80665;
+  auto target = [&](double T) {
+    if (T < 0.15) return pga * (1 + 1.5 * T / 0.15);
+    if (T < 0.5) return 2.5 * pga;
+    if (T < 2.0) return 2.5 * pga * 0.5 / T;
+    return 2.5 * pga * 0.5 * 2.0 / (T * T);
+  };
+  const std::vector<double> periods = ground::log_spaced_periods(0.07, 3.0, 23);
+  for (const auto& row : ground::response_spectrum(r.acceleration, r.dt, periods, {0.05})) {
+    INFO("T = " << row.period << " s: PSA " << row.psa << ", target " << target(row.period));
+    CHECK(std::abs(row.psa / target(row.period) - 1) < 0.15);
+  }
+}

@@ -58,7 +58,7 @@ SyntheticRecord synthetic_record(const SyntheticSettings& s, const std::string& 
     phase.push_back(2 * kPi * static_cast<double>(rng() >> 11) * 0x1.0p-53);
   }
   SyntheticRecord out;
-  out.periods = log_spaced_periods(0.05, 4.0, 40);
+  out.periods = log_spaced_periods(0.05, 4.0, 60);
   for (double T : out.periods) out.target.push_back(target_psa(s, T));
   // Start: a white-ish spectrum shaped by the target (PSA ~ sqrt(psd omega / zeta)), then the corrections.
   for (double fj : f) amp.push_back(target_psa(s, 1 / fj) * std::sqrt(df / fj));
@@ -84,14 +84,24 @@ SyntheticRecord synthetic_record(const SyntheticSettings& s, const std::string& 
     for (const auto& row : response_spectrum(a, s.dt, out.periods, {0.05})) psa.push_back(row.psa);
     return psa;
   };
+  // The corrections do not converge monotonically (each pass changes the peaks at every period): the pass
+  // with the smallest worst misfit is kept.
+  std::vector<double> best_amp = amp;
+  double best = INFINITY;
   for (int it = 0; it <= s.iterations; ++it) {
     synthesise();
     out.psa = spectrum();
+    double worst = 0;
+    for (std::size_t k = 0; k < out.periods.size(); ++k)
+      worst = std::max(worst, std::abs(out.psa[k] / out.target[k] - 1));
+    if (worst < best) best = worst, best_amp = amp;
     if (it == s.iterations) break;
     std::vector<double> ratio(out.periods.size());
     for (std::size_t k = 0; k < ratio.size(); ++k) ratio[k] = out.target[k] / out.psa[k];
     for (std::size_t j = 0; j < f.size(); ++j) amp[j] *= interpolate(out.periods, ratio, 1 / f[j]);
   }
+  amp = best_amp;
+  synthesise();
   GroundRecord rec;
   rec.dt = s.dt;
   rec.acceleration = a;

@@ -27,7 +27,7 @@ struct SyntheticSettings {
   double duration = 40, dt = 0.01;                 ///< s
   double rise = 2, strong_end = 12, decay = 0.25;  ///< s, s, 1/s: the envelope's t1, t2 and decay rate
   std::uint64_t seed = 1;
-  int iterations = 12;
+  int iterations = 20;
 };
 
 /// The target PSA (m/s^2) at period T (s), 5 % damping.
