@@ -154,9 +154,12 @@ TEST_CASE("a real record: energy balance and global equilibrium of the relative 
   const fs::path s = scenario("kobe", "file = \"" + rec.string() + "\"\ntarget_pga = 3.0\n", "exact", 41.0,
                               "[section_loads]\nheights = [0.0, 30.0]\n");
   const fs::path out = dir() / "kobe.h5";
-  const cli_run::Run r = cli_run::run("simulate", s, {"-o", out.string()});
+  const cli_run::Run r = cli_run::run("simulate", s, {"-o", out.string(), "--verify"});
   INFO(r.err);
   REQUIRE(r.code == 0);
+  // simulate --verify: the check that fits an earthquake run is the energy balance (not the spectral check).
+  CHECK(r.out.find("verify: an earthquake run: the energy balance of the relative motion") != std::string::npos);
+  CHECK(r.out.find("): PASS") != std::string::npos);
   const monotower::Hdf5Reader f(out.string());
   const auto work = f.read("/energy/ground_work"), kin = f.read("/energy/kinetic"),
              pot = f.read("/energy/potential"), dis = f.read("/energy/radiated");

@@ -55,6 +55,12 @@ int run_verify(const std::string& file, const spectral::RunChecks& checks,
       spectral::print_verification(std::cout, file, v.spectral);
   }
   if (checks.waves) print_wave_check(file, v.waves);
+  if (checks.ground)  // [earthquake] (issue 20)
+    std::cout << fmt::format(
+        "verify {}: ground work against kinetic + potential + dissipated: residual {:.3g} of "
+        "the peak work {:.6g} J (largest at t = {:.3f} s; allowed {:g}): {}\n",
+        file, v.ground.residual, v.ground.peak_work, v.ground.time, spectral::kGroundEnergyTolerance,
+        v.ground.passed ? "PASS" : "FAIL");
   if (checks.spectral && checks.waves && !json)
     std::cout << fmt::format("verify: spectral check {}, wave check {}\n",
                              v.spectral.passed ? "PASS" : "FAIL", v.waves.passed() ? "PASS" : "FAIL");
@@ -63,6 +69,9 @@ int run_verify(const std::string& file, const spectral::RunChecks& checks,
   if (checks.waves && !v.waves.passed())
     failed +=
         (failed.empty() ? file + ": " : "; ") + "the wave response does not match its transfer function";
+  if (checks.ground && !v.ground.passed)
+    failed += (failed.empty() ? file + ": " : "; ") +
+              "the ground's energy input does not balance the relative motion";
   if (!failed.empty()) throw CheckFailed(failed);
   return 0;
 }

@@ -27,11 +27,15 @@ RunChecks checks_for_run(const std::string& path) {
     initial = "";  // no scenario stored (not written by simulate): the spectral check, as before
   }
   const bool released = initial != "rest";
-  c.spectral = !c.waves || released || pulses;
+  c.ground = f.exists("/energy/ground_work");  // [earthquake] (issue 20)
+  c.spectral = (!c.waves && !c.ground) || released || pulses;
   std::string excited = pulses ? "a pulse ([[load]])" : "";
   if (released && !initial.empty())
     excited = "a release (initial " + initial + ")" + (excited.empty() ? "" : " and " + excited);
-  if (initial.empty())
+  if (c.ground)
+    c.reason = excited.empty() ? "an earthquake run: the energy balance of the relative motion"
+                               : excited + " under ground motion: the spectral check and the energy balance";
+  else if (initial.empty())
     c.reason = "no scenario stored in the file: the spectral check";
   else if (c.waves)
     c.reason = excited.empty() ? "a wave run: the wave check"
@@ -44,7 +48,7 @@ RunChecks checks_for_run(const std::string& path) {
 
 bool RunVerification::passed() const {
   return (!checks.spectral || spectral.passed) && (!checks.waves || waves.passed()) &&
-         (checks.spectral || checks.waves);
+         (!checks.ground || ground.passed) && (checks.spectral || checks.waves || checks.ground);
 }
 
 RunVerification verify_run(const std::string& path, const RunChecks& checks, const VerifyRequest& request) {
@@ -52,6 +56,7 @@ RunVerification verify_run(const std::string& path, const RunChecks& checks, con
   v.checks = checks;
   if (checks.spectral) v.spectral = verify_file(path, request);
   if (checks.waves) v.waves = check_waves(path);
+  if (checks.ground) v.ground = check_ground(path);
   return v;
 }
 

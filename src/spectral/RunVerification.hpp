@@ -10,19 +10,23 @@
 //               has an [initial] kind other than "rest", or a [[load]]), or it had no waves: the
 //               spectral check (Verification.hpp). A run with neither waves, a release nor a pulse gets
 //               the spectral check, which fails it ("nothing moved").
+//   - ground:   the run had [earthquake] (/energy/ground_work, issue 20): the energy balance of the relative
+//               motion (GroundCheck.hpp); the spectral check only with a release or a pulse as well (a forced
+//               response holds the record's periods, not the eigenperiods).
 //   Both where both apply (a release in a sea state). A forced wave response holds the wave periods,
 //   not the eigenperiods, so the spectral check on a pure wave run would fail a correct run.
 // Errors: InputError (exit 2) for a file that is not a simulate output or whose checks cannot read it.
 // =====================================================================================================
 #include <string>
 
+#include "spectral/GroundCheck.hpp"
 #include "spectral/VerificationFile.hpp"
 #include "spectral/WaveCheck.hpp"
 
 namespace monotower::spectral {
 
 struct RunChecks {
-  bool spectral = false, waves = false;
+  bool spectral = false, waves = false, ground = false;
   std::string reason;  ///< one line: why these checks, e.g. "a release (initial tip_force) in a regular sea"
 };
 
@@ -33,6 +37,7 @@ struct RunVerification {
   RunChecks checks;
   VerificationReport spectral;  ///< when checks.spectral
   WaveCheckReport waves;        ///< when checks.waves
+  GroundCheckReport ground;     ///< when checks.ground
   bool passed() const;
 };
 
