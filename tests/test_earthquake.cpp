@@ -11,9 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "eigen/EigenAnalysis.hpp"
 #include "ground/GroundMotion.hpp"
+#include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
 #include "support/CliRun.hpp"
+#include "support/CylinderModel.hpp"
 
 namespace {
 
@@ -158,7 +161,8 @@ TEST_CASE("a real record: energy balance and global equilibrium of the relative 
   INFO(r.err);
   REQUIRE(r.code == 0);
   // simulate --verify: the check that fits an earthquake run is the energy balance (not the spectral check).
-  CHECK(r.out.find("verify: an earthquake run: the energy balance of the relative motion") != std::string::npos);
+  CHECK(r.out.find("verify: an earthquake run: the energy balance of the relative motion") !=
+        std::string::npos);
   CHECK(r.out.find("): PASS") != std::string::npos);
   const monotower::Hdf5Reader f(out.string());
   const auto work = f.read("/energy/ground_work"), kin = f.read("/energy/kinetic"),
@@ -260,4 +264,29 @@ TEST_CASE("bad [earthquake] input is refused in one line with exit 2") {
                            {"simulation.radiation", "frozen"},
                            {"--set", "model.environment.sea_depth=40", "--set",
                             "model.environment.gravity=9.81", "--set", "simulation.radiation=convolution"});
+}
+
+TEST_CASE("surrounding water lengthens the first period") {
+  // Liaw & Chopra (1974), "Dynamics of towers surrounded by water", EESD 3: surrounding water lengthens the
+  // fundamental period, the more the deeper the water relative to the tower (their figures are not reproduced:
+  // qualitative). Here a uniform hollow cylinder (a = 5 m, R_i = 1 m, 100 m, no top body, no contained liquid) on
+  // elastic soil at water depths 0, 25, 50 and 75 m: the first coupled period grows with the depth, and stays
+  // below the period with the 2-D strip added mass rho pi a^2 over the whole height, sqrt(1 + rho pi a^2 / m)
+  // times the dry one (the 3-D flow with a free surface and a bottom lets the water escape: its added mass is
+  // below the strip value; derived, not quoted).
+  const double a = 5, L = 100, m = 2450 * M_PI * (a * a - 1), ma = 1025 * M_PI * a * a;
+  std::vector<double> periods;
+  for (double d : {0.0, 25.0, 50.0, 75.0}) {
+    const monotower::Model model =
+        monotower::load_model_text(test_models::cylinder_toml(a, a, 10, d, L), "cylinder.toml");
+    const monotower::EigenAnalysis an(model, monotower::AnalysisOptions{});
+    periods.push_back(an.coupled_modes(1).front().period);
+    INFO("d = " << d << " m: T1 = " << periods.back() << " s");
+    CHECK(periods.back() > 0);
+  }
+  for (std::size_t i = 1; i < periods.size(); ++i) {
+    INFO("T1 at depth step " << i << ": " << periods[i] << " s after " << periods[i - 1] << " s");
+    CHECK(periods[i] > periods[i - 1]);
+  }
+  CHECK(periods.back() / periods.front() < std::sqrt(1 + ma / m));
 }
