@@ -14,6 +14,7 @@
 #include "core/ValueText.hpp"
 #include "ground/GroundRecord.hpp"
 #include "ground/ResponseSpectrum.hpp"
+#include "output/GroundOutput.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/TextFile.hpp"
 
@@ -86,16 +87,7 @@ int run_response_spectrum(const SpectrumArgs& a) {
       "peaks over the record's duration";
   if (h5) {
     Hdf5File f(a.output);
-    std::vector<double> c[5];
-    for (const auto& r : rows) {
-      c[0].push_back(r.period), c[1].push_back(r.damping), c[2].push_back(r.psa);
-      c[3].push_back(r.psv), c[4].push_back(r.sd);
-    }
-    f.write("/period", c[0], "s", "oscillator period T, one row per period and damping");
-    f.write("/damping", c[1], "1", "fraction of critical damping");
-    f.write("/psa", c[2], "m/s^2", "pseudo-spectral acceleration omega^2 SD");
-    f.write("/psv", c[3], "m/s", "pseudo-spectral velocity omega SD");
-    f.write("/sd", c[4], "m", "peak relative displacement of the oscillator");
+    write_spectrum_rows(f, "", rows, ", one row per period and damping");
     f.attribute("/", "record", rec.source);
     f.attribute("/", "record_description", rec.description);
     f.attribute("/", "record_dt", rec.dt);

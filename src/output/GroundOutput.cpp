@@ -2,6 +2,20 @@
 #include "output/GroundOutput.hpp"
 
 namespace monotower {
+void write_spectrum_rows(Hdf5File& f, const std::string& group, const std::vector<ground::SpectrumRow>& rows,
+                         const std::string& of) {
+  if (rows.empty()) return;
+  std::vector<double> c[5];
+  for (const auto& row : rows) {
+    c[0].push_back(row.period), c[1].push_back(row.damping), c[2].push_back(row.psa);
+    c[3].push_back(row.psv), c[4].push_back(row.sd);
+  }
+  f.write(group + "/period", c[0], "s", "oscillator period" + of);
+  f.write(group + "/damping", c[1], "1", "fraction of critical damping" + of);
+  f.write(group + "/psa", c[2], "m/s^2", "pseudo-spectral acceleration omega^2 SD" + of);
+  f.write(group + "/psv", c[3], "m/s", "pseudo-spectral velocity omega SD" + of);
+  f.write(group + "/sd", c[4], "m", "peak relative displacement of the oscillator" + of);
+}
 
 void write_ground_output(Hdf5File& f, const GroundInput& g, const GroundRunRecord& r) {
   f.write("/ground/acceleration", r.acceleration, "m/s^2",
@@ -26,20 +40,12 @@ void write_ground_output(Hdf5File& f, const GroundInput& g, const GroundRunRecor
           "acceleration of the top body's centre of gravity (z_Cp above the top) relative to the ground");
   f.write("/deck/absolute_acceleration", r.deck_absolute_acceleration, "m/s^2",
           "deck acceleration in the fixed frame: /deck/acceleration + a_g (the floor motion for equipment)");
-  if (!r.floor_spectrum.empty()) {
-    std::vector<double> c[5];
-    for (const auto& row : r.floor_spectrum) {
-      c[0].push_back(row.period), c[1].push_back(row.damping), c[2].push_back(row.psa);
-      c[3].push_back(row.psv), c[4].push_back(row.sd);
-    }
-    const std::string of =
-        " of /deck/absolute_acceleration (floor response spectrum), one row per period and damping";
-    f.write("/floor_spectrum/period", c[0], "s", "oscillator period" + of);
-    f.write("/floor_spectrum/damping", c[1], "1", "fraction of critical damping" + of);
-    f.write("/floor_spectrum/psa", c[2], "m/s^2", "pseudo-spectral acceleration" + of);
-    f.write("/floor_spectrum/psv", c[3], "m/s", "pseudo-spectral velocity" + of);
-    f.write("/floor_spectrum/sd", c[4], "m", "spectral displacement" + of);
-  }
+  write_spectrum_rows(
+      f, "/floor_spectrum", r.floor_spectrum,
+      " of /deck/absolute_acceleration (floor response spectrum), one row per period and damping");
+  write_spectrum_rows(
+      f, "/ground/record_spectrum", r.record_spectrum,
+      " of the prepared record (/ground/acceleration on its own samples), one row per period and damping");
   f.attribute(
       "/ground", "coordinates",
       "relative to the ground: /tip/displacement, /tip/acceleration, /base, /modal, /loads, /energy/kinetic "

@@ -7,6 +7,11 @@
 
 namespace monotower {
 
+/// The rows of ground/ResponseSpectrum as the 1-D datasets period, damping, psa, psv, sd under `group` ("" for
+/// the root), with units; `of` ends each description (what the spectrum is of).
+void write_spectrum_rows(Hdf5File& file, const std::string& group,
+                         const std::vector<ground::SpectrumRow>& rows, const std::string& of);
+
 void write_ground_output(Hdf5File& file, const GroundInput& input, const GroundRunRecord& record);
 
 }  // namespace monotower

@@ -182,10 +182,11 @@ GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& g,
   bool uniform = samples.size() >= ground::kMinRecordSamples && h > 0;
   for (std::size_t j = 1; uniform && j < samples.size(); ++j)
     uniform = std::abs(samples[j].t - samples[j - 1].t - h) <= 1e-9 * h;
+  const std::vector<double> periods = ground::log_spaced_periods(0.01, 10.0, 100),
+                            dampings(std::begin(kFloorDampings), std::end(kFloorDampings));
+  r.record_spectrum = ground::response_spectrum(g.motion.acceleration, g.motion.dt, periods, dampings);
   if (uniform)
-    r.floor_spectrum = ground::response_spectrum(
-        r.deck_absolute_acceleration, h, ground::log_spaced_periods(0.01, 10.0, 100),
-        std::vector<double>(std::begin(kFloorDampings), std::end(kFloorDampings)));
+    r.floor_spectrum = ground::response_spectrum(r.deck_absolute_acceleration, h, periods, dampings);
   return r;
 }
 

@@ -66,6 +66,8 @@ struct GroundRunRecord {
   /// them; ground/ResponseSpectrum): 100 periods 0.01-10 s (log), dampings kFloorDampings. Empty when the
   /// samples are not uniform.
   std::vector<ground::SpectrumRow> floor_spectrum;
+  std::vector<ground::SpectrumRow>
+      record_spectrum;  ///< of the prepared record a_g, the same periods and dampings
 };
 inline constexpr double kFloorDampings[] = {0.02, 0.05};
 GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& input,
