@@ -8,6 +8,8 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -100,6 +102,31 @@ cd steady_amplitude(const std::vector<double>& t, const std::vector<double>& y, 
   return {(ys * cc - yc * sc) / det, (yc * ss - ys * sc) / det};
 }
 
+/// `monotower transfer rigid.toml` at one frequency: the named complex channels (time factor e^{-i w t}).
+std::map<std::string, cd> transfer_at(double w) {
+  const fs::path model = dir() / "rigid.toml", csv = dir() / "transfer.csv";
+  write_file(model, kRigidModel);
+  const cli_run::Run r = cli_run::run(
+      "transfer", model, {"--omega-from", std::to_string(w), "--count", "1", "-o", csv.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  std::ifstream in(csv);
+  std::string header, units, row;
+  std::getline(in, header);
+  std::getline(in, units);
+  std::getline(in, row);
+  std::vector<std::string> names;
+  std::vector<double> values;
+  std::stringstream hs(header), rs(row);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  for (std::string c; std::getline(rs, c, ',');) values.push_back(std::stod(c));
+  REQUIRE(names.size() == values.size());
+  std::map<std::string, cd> out;
+  for (std::size_t i = 1; i + 1 < names.size(); i += 2)
+    out[names[i].substr(0, names[i].size() - 3)] = cd(values[i], values[i + 1]);
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("harmonic ground motion: a rigid tower on springs against the two-DOF closed form") {
@@ -139,6 +166,23 @@ TEST_CASE("harmonic ground motion: a rigid tower on springs against the two-DOF 
       INFO(integrator << " w = " << factor << " w1, " << name << ": |got| = " << std::abs(got)
                       << ", |ref| = " << std::abs(ref) << ", phase difference " << phase << " deg");
       CHECK(std::abs(std::abs(got) / std::abs(ref) - 1) < 0.005);
+      CHECK(std::abs(phase) < 1.0);
+    }
+    // The frequency-domain transfer function to the ground (`monotower transfer`, response stage, another code
+    // path): for a_g = A x sin(w t) = Re{i A x e^{-i w t}} the steady state y = Re{i A x H e^{-i w t}} is
+    // Im(Y e^{i w t}) with Y = A x conj(H). Against the same closed form and the same time-domain fits.
+    if (integrator != "exact") continue;
+    const auto H = transfer_at(w);
+    for (const auto& [name, key, ref] : std::vector<std::tuple<std::string, std::string, cd>>{
+             {"tip", "tip", tip_ref},
+             {"base shear", "base_shear", shear_ref},
+             {"overturning moment", "overturning_moment", moment_ref}}) {
+      REQUIRE(H.count(key) == 1);
+      const cd fd = A * x * std::conj(H.at(key));
+      const double phase = std::arg(fd / ref) * 180 / M_PI;
+      INFO("transfer at w = " << factor << " w1, " << name << ": |fd| = " << std::abs(fd)
+                              << ", |ref| = " << std::abs(ref) << ", phase difference " << phase << " deg");
+      CHECK(std::abs(std::abs(fd) / std::abs(ref) - 1) < 0.005);
       CHECK(std::abs(phase) < 1.0);
     }
   }

@@ -33,6 +33,7 @@ void register_export(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_compare_hydro(CLI::App& app, std::vector<CommandRunner>& runners);
 void register_response_spectrum(CLI::App& app, std::vector<CommandRunner>& runners);  // issue 20
 void register_synthetic_record(CLI::App& app, std::vector<CommandRunner>& runners);   // issue 20
+void register_transfer(CLI::App& app, std::vector<CommandRunner>& runners);           // issue 20
 /// The checks `checks` of a simulate output file, printed (VerifyCommand.cpp): 0 on a pass; throws
 /// CheckFailed (exit 1) on a failed or missing mode, a still record or a failed wave row, InputError on
 /// bad input.
@@ -67,6 +68,7 @@ inline void register_commands(CLI::App& app, std::vector<CommandRunner>& runners
   register_compare_hydro(app, runners);
   register_response_spectrum(app, runners);  // issue 20
   register_synthetic_record(app, runners);   // issue 20
+  register_transfer(app, runners);           // issue 20
 }
 
 }  // namespace monotower

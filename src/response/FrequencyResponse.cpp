@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "basis/RigidTranslation.hpp"
 #include "core/Errors.hpp"
 #include "core/IndependentJobs.hpp"
 #include "hydro/HydroDatabase.hpp"
@@ -20,15 +21,16 @@ using cd = std::complex<double>;
 FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::VectorXd& omega,
                                      const ResponseOptions& options) {
   const Model& model = an.model();
-  if (!model.has_sea())
+  const bool ground = options.ground;  // issue 20: a unit ground acceleration instead of the wave
+  if (!model.has_sea() && !ground)
     throw InputError(model.source_file, "environment.sea_depth", "0", "a wave response needs sea water");
   // A, B, X, A33, B33, X_3 of one radiation solve per frequency, from the model's database (the one owner
   // of the hydrodynamics: exact samples, kept, so a warm run reads them back from the cache).
-  if (an.external().level() != HydroLevel::Trefftz)
+  if (model.has_sea() && an.external().level() != HydroLevel::Trefftz)
     throw InputError("--external", "external", name_of(an.external().level(), kHydroLevelNames),
                      "the wave response needs \"trefftz\" (radiation damping and excitation)");
-  const HydroDatabase& hydro = an.hydro();
-  hydro.require_excitation(model.source_file, "rao excitation");
+  const HydroDatabase* hydro_db = model.has_sea() ? &an.hydro() : nullptr;
+  if (!ground) hydro_db->require_excitation(model.source_file, "rao excitation");
   for (int k = 0; k < omega.size(); ++k)
     if (!(omega(k) > 0.0) || !std::isfinite(omega(k)))
       throw InputError("rao", "omega", std::to_string(omega(k)), "must be finite and > 0 rad/s");
@@ -62,15 +64,26 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
 
   // Heave: the database holds A33, B33, X_3 on elastic soil only (a rigid soil has no heave freedom, and
   // the database solves no heave problem for it): X_3 is NaN there.
-  const bool heave = hydro.has_heave();
+  const bool heave = !ground && hydro_db->has_heave();
+  Eigen::VectorXd rigid;
+  if (ground) {
+    rigid = rigid_translation(basis, model.soil.rigid, model.source_file, "ground motion");
+    for (double z : options.heights)
+      if (z < lowest_dry_section(an.geometry()))
+        throw InputError(model.source_file, "--height", std::to_string(z),
+                         "under ground motion only dry heights (>= " +
+                             std::to_string(lowest_dry_section(an.geometry())) + " m) have section loads");
+  }
   const double heave_mass = an.geometry().heave_mass();
   const double kv = model.soil.heaves() ? an.heave_stiffness() : 0.0;
 
   // The basis holds xi_1 = 1 and xi_2 = z / L on elastic soil (BeamBasis.hpp): their rows are the global
   // force and moment balances.
   FrequencyResponse out;
-  out.base_loads = !st.soil.rigid && Q >= 2 && basis.function(0).kind == BeamBasis::Kind::Constant &&
-                   basis.function(1).kind == BeamBasis::Kind::Linear;
+  const bool balance_rows = !st.soil.rigid && Q >= 2 && basis.function(0).kind == BeamBasis::Kind::Constant &&
+                            basis.function(1).kind == BeamBasis::Kind::Linear;
+  // Under ground motion the soil reactions are what matters (any basis); their equilibrium twins need the rows.
+  out.base_loads = balance_rows || (ground && !st.soil.rigid);
   out.omega = omega;
   out.excitation.omega = omega;
   out.excitation.horizontal.resize(N, Q);
@@ -108,11 +121,19 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
     const Eigen::MatrixXd Csoil = (dashpots[0] + cb.a11) * w0 * w0.transpose() +
                                   (dashpots[1] + cb.a55) * r0 * r0.transpose() +
                                   cb.a15 * (w0 * r0.transpose() + r0 * w0.transpose());
-    const HydroSample r = hydro.sample(w);  // A, B and the Haskind X of one solve (exact read)
+    HydroSample r;  // A, B and the Haskind X of one solve (exact read); in air (ground motion only) none
+    if (hydro_db) {
+      r = hydro_db->sample(w);
+    } else {
+      r.A = r.B = Eigen::MatrixXd::Zero(Q, Q);
+      r.X = Eigen::VectorXcd::Zero(Q);
+    }
     // What the database does not hold: the rows of the section test fields at wet heights (SectionHydro).
     const SectionHydroRows wet_rows = section_hydro ? section_hydro->rows(w) : SectionHydroRows{};
-    const Eigen::VectorXcd& X = r.X;
     const Eigen::MatrixXd MB = st.mass + in.added_mass + r.A;
+    // The wave's X, or the ground's effective load on the relative motion (ResponseOptions::ground).
+    const Eigen::VectorXcd X =
+        ground ? Eigen::VectorXcd(-(MB.cast<cd>() + cd(0, 1 / w) * r.B.cast<cd>()) * rigid) : r.X;
     Eigen::MatrixXcd S(n, n);
     S.topLeftCorner(Q, Q).real() = st.stiffness - w2 * MB;
     S.topLeftCorner(Q, Q).imag() = -w * (r.B + Csoil);
@@ -124,6 +145,7 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
     }
     Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(n);
     rhs.head(Q) = X;
+    if (ground && Qs > 0) rhs.tail(Qs) = (-in.coupling * rigid).cast<cd>();
     const Eigen::VectorXcd x = S.partialPivLu().solve(rhs);
     const Eigen::VectorXcd b = x.head(Q), beta = x.tail(Qs);
     out.excitation.horizontal.row(k) = X.transpose();
@@ -136,7 +158,10 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
       out.bending_moment(k, static_cast<int>(h)) = bending_moment(an.geometry(), basis, b, z);
       SectionLoad load;
       if (wet_index[h] < 0) {
-        load = section_load_above(an.geometry(), basis, b, w, z);
+        // Under ground motion the inertia above acts on b_abs = b + r u_g, u_g = -1 / omega^2 (a rigid
+        // translation has no slope: the gravity terms are unchanged).
+        load = section_load_above(an.geometry(), basis,
+                                  ground ? Eigen::VectorXcd(b - rigid.cast<cd>() / w2) : b, w, z);
       } else {
         const int i = wet_index[h];
         WetSectionRows rows;
@@ -166,8 +191,8 @@ FrequencyResponse frequency_response(const EigenAnalysis& an, const Eigen::Vecto
       Eigen::VectorXcd others =
           X + w2 * (MB.cast<cd>() * b) + cd(0.0, w) * (r.B.cast<cd>() * b) - st.geometric.cast<cd>() * b;
       if (Qs > 0) others += w2 * (in.coupling.transpose().cast<cd>() * beta);
-      out.base_shear_equilibrium(k) = others(0);
-      out.overturning_moment_equilibrium(k) = L * others(1);
+      out.base_shear_equilibrium(k) = balance_rows ? others(0) : nan;
+      out.overturning_moment_equilibrium(k) = balance_rows ? L * others(1) : nan;
     }
   });
   return out;

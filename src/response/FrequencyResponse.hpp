@@ -23,6 +23,13 @@ namespace monotower {
 struct ResponseOptions {
   bool soil_dashpots = false;   // the foundation dashpots of SoilSprings.hpp
   std::vector<double> heights;  // z of the bending moments E I W''(z), m
+  /// Issue 20: the input is a unit horizontal ground acceleration a_g = Re{e^{-i omega t}} (m/s^2) instead
+  /// of the wave. Coordinates relative to the ground (b_abs = b + r u_g, u_g = -a_g / omega^2, r the rigid
+  /// translation, basis/RigidTranslation): the right side is -(M_B(omega) + (i/omega) B(omega)) r on b and
+  /// -D r on beta (inertia, added mass, radiation damping and sloshing on the absolute motion; soil and
+  /// structure on the relative one); X is that load, heave 0; dry section loads on b_abs; no sea water
+  /// needed (A = B = 0 then); wet section heights and rigid soil are refused. Transfer functions per m/s^2.
+  bool ground = false;
 };
 
 struct FrequencyResponse {

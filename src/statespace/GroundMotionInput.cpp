@@ -7,6 +7,7 @@
 #include <complex>
 #include <limits>
 
+#include "basis/RigidTranslation.hpp"
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "loads/SectionLoads.hpp"
@@ -101,26 +102,8 @@ GroundInput plan_ground_motion(const Scenario& sc) {
 void add_ground_motion(TimeDomainModel& td, const EigenAnalysis& an, const Scenario& sc, GroundInput& g) {
   if (g.motion.acceleration.empty()) return;
   const int q = an.basis().size(), qs = an.sloshing().count();
-  // r: least squares over W = 1 and W' = 0 at points along the tower; exact on elastic soil ({1, z} or the
-  // Hermite node values span a rigid translation), checked.
-  const int points = 4 * q + 8;
-  Eigen::MatrixXd V(2 * points, q);
-  Eigen::VectorXd target = Eigen::VectorXd::Zero(2 * points);
-  Eigen::VectorXd v, d1, d2;
-  const double L = an.model().tower.length;
-  for (int i = 0; i < points; ++i) {
-    an.basis().evaluate_all(L * i / (points - 1), v, d1, d2);
-    V.row(2 * i) = v.transpose();
-    V.row(2 * i + 1) = L * d1.transpose();
-    target[2 * i] = 1;
-  }
-  const Eigen::VectorXd b = V.colPivHouseholderQr().solve(target);
-  const double residual = (V * b - target).cwiseAbs().maxCoeff();
-  if (!(residual < 1e-8))
-    throw NumericalError(
-        fmt::format("earthquake: the basis represents a rigid translation only to {:.3g}", residual));
   g.rigid = Eigen::VectorXd::Zero(q + qs);
-  g.rigid.head(q) = b;
+  g.rigid.head(q) = rigid_translation(an.basis(), an.model().soil.rigid, sc.source_file, "earthquake");
   // M_h as integrated (TimeDomainModel's integrated_matrices): frozen A(omega_0) or no sea water.
   const bool frozen = sc.simulation.radiation == RadiationKind::Frozen && an.model().has_sea();
   const FullMatrices fm = frozen ? full_matrices(an, an.external().added_mass(td.frozen_omega), true)
