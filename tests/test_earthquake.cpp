@@ -102,6 +102,8 @@ cd steady_amplitude(const std::vector<double>& t, const std::vector<double>& y, 
   return {(ys * cc - yc * sc) / det, (yc * ss - ys * sc) / det};
 }
 
+std::map<std::string, cd> read_transfer(const fs::path& csv);
+
 /// `monotower transfer rigid.toml` at one frequency: the named complex channels (time factor e^{-i w t}).
 std::map<std::string, cd> transfer_at(double w) {
   const fs::path model = dir() / "rigid.toml", csv = dir() / "transfer.csv";
@@ -110,6 +112,11 @@ std::map<std::string, cd> transfer_at(double w) {
       "transfer", model, {"--omega-from", std::to_string(w), "--count", "1", "-o", csv.string()});
   INFO(r.err);
   REQUIRE(r.code == 0);
+  return read_transfer(csv);
+}
+
+/// The complex channels of a `transfer` CSV's first row.
+std::map<std::string, cd> read_transfer(const fs::path& csv) {
   std::ifstream in(csv);
   std::string header, units, row;
   std::getline(in, header);
@@ -304,10 +311,6 @@ TEST_CASE("bad [earthquake] input is refused in one line with exit 2") {
       "simulate", scenario("wet", file, "exact", 10, "[section_loads]\nheights = [30.0]\n"),
       {"section_loads.heights", "dry heights only"},
       {"--set", "model.environment.sea_depth=40", "--set", "model.environment.gravity=9.81"});
-  cli_run::check_bad_input("simulate", scenario("memory", file, "cvode-bdf", 10, ""),
-                           {"simulation.radiation", "frozen"},
-                           {"--set", "model.environment.sea_depth=40", "--set",
-                            "model.environment.gravity=9.81", "--set", "simulation.radiation=convolution"});
 }
 
 TEST_CASE("surrounding water lengthens the first period") {
@@ -333,4 +336,53 @@ TEST_CASE("surrounding water lengthens the first period") {
     CHECK(periods[i] > periods[i - 1]);
   }
   CHECK(periods.back() / periods.front() < std::sqrt(1 + ma / m));
+}
+
+TEST_CASE("in water: the time domain under harmonic ground motion against transfer") {
+  // models/monopile.toml (sea 45 m, contained liquid, sloshing), radiation "state-space" (A(inf) in the mass, the
+  // fitted memory on the relative velocity, the kernel of the ground's own velocity as a load), 17 modes
+  // (mode_cutoff_period 0.01 s: the base reactions under ground motion need the stiff modes; 0.2 s left the
+  // base shear 39 % low), exact propagator, 600 s; against `monotower transfer` (A(omega), B(omega) of the
+  // database, another code path) at 1.5 rad/s and 0.8 omega_1 (omega_1 = 2.405 rad/s, T = 2.612 s): 0.5 % and
+  // 1 degree (issue 20; measured 1.7e-4 and 0.62 degree). At omega_1 itself the undamped resonance (207 m per
+  // m/s^2 of tip, damping ~1e-4) is too sharp for a comparison of two discretisations: the rigid tower above
+  // checks the resonance.
+  write_file(dir() / "monopile.toml",
+             cli_run::read_file(fs::path(MONOTOWER_SOURCE_DIR) / "models/monopile.toml"));
+  const double dt = 0.01;
+  for (const double w : {1.5, 0.8 * 2 * M_PI / 2.61241240036}) {
+    std::string csv = "time [s],acceleration [m/s^2]\n";
+    for (int i = 0; i <= 60000; ++i)
+      csv += std::to_string(i * dt) + "," + std::to_string(std::sin(w * i * dt)) + "\n";
+    write_file(dir() / "wet_sine.csv", csv);
+    const fs::path s = dir() / "wet.toml";
+    write_file(
+        s,
+        "name = \"wet\"\nmodel = \"monopile.toml\"\n[simulation]\nduration = 600.0\nsample_interval = 0.01\n"
+        "integrator = \"exact\"\nradiation = \"state-space\"\nmode_cutoff_period = 0.01\n"
+        "[earthquake]\nfile = \"wet_sine.csv\"\nbaseline = \"none\"\n");
+    const fs::path out = dir() / "wet.h5", tr = dir() / "wet_transfer.csv";
+    const cli_run::Run r = cli_run::run("simulate", s, {"-o", out.string()});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const cli_run::Run t =
+        cli_run::run("transfer", dir() / "monopile.toml",
+                     {"--omega-from", std::to_string(w), "--count", "1", "-o", tr.string()});
+    REQUIRE(t.code == 0);
+    const auto H = read_transfer(tr);
+    const monotower::Hdf5Reader f(out.string());
+    const std::vector<double> time = f.read("/time");
+    const double x = std::pow(std::sin(w * dt / 2) / (w * dt / 2), 2);
+    for (const auto& [key, ds] : std::vector<std::pair<std::string, std::string>>{
+             {"tip", "/tip/displacement"},
+             {"base_shear", "/loads/base_shear"},
+             {"overturning_moment", "/loads/overturning_moment"}}) {
+      const cd got = steady_amplitude(time, f.read(ds), w, 400), ref = x * std::conj(H.at(key));
+      const double phase = std::arg(got / ref) * 180 / M_PI;
+      INFO("w = " << w << " rad/s, " << key << ": |td| / |fd| - 1 = " << std::abs(got) / std::abs(ref) - 1
+                  << ", phase " << phase << " deg");
+      CHECK(std::abs(std::abs(got) / std::abs(ref) - 1) < 0.005);
+      CHECK(std::abs(phase) < 1.0);
+    }
+  }
 }

@@ -12,7 +12,9 @@
 #include "core/Errors.hpp"
 #include "loads/SectionLoads.hpp"
 #include "statespace/FrozenModes.hpp"
+#include "statespace/WetSectionHistory.hpp"
 #include "timedomain/LoadSignal.hpp"
+#include "timedomain/RetardationKernel.hpp"
 
 namespace monotower {
 namespace {
@@ -46,12 +48,6 @@ GroundInput plan_ground_motion(const Scenario& sc) {
     throw InputError(
         sc.source_file, "earthquake", "[earthquake]",
         "needs elastic soil: on rigid soil (soil.rigid = true) the basis holds no rigid translation");
-  const RadiationKind rad = sc.simulation.radiation;
-  if (model.has_sea() && (rad == RadiationKind::Convolution || rad == RadiationKind::StateSpace))
-    throw InputError(
-        sc.source_file, "simulation.radiation", "\"" + std::string(name_of(rad, kRadiationNames)) + "\"",
-        "an earthquake run takes \"frozen\" (added mass at omega_0, no radiation damping) or \"none\" "
-        "(the radiation memory of the ground's own velocity is not implemented)");
   if (sc.waves.kind != WaveKind::None)
     throw InputError(sc.source_file, "waves", "[waves]",
                      "an earthquake run takes no waves (one input at a time)");
@@ -99,15 +95,63 @@ GroundInput plan_ground_motion(const Scenario& sc) {
   return g;
 }
 
+/// The radiation load of the ground's velocity (GroundMotionInput.hpp): K_g on the horizontal block's kernel
+/// grid, its trapezoid convolution with u_g' on the record's step, as one load channel per DOF.
+void add_ground_radiation(TimeDomainModel& td, const EigenAnalysis& an, const Scenario& sc, GroundInput& g) {
+  const int q = an.basis().size(), keep = td.modes;
+  const Eigen::MatrixXd Phin = td.Phi.topRows(q) * td.mode_scale.asDiagonal();
+  const Eigen::VectorXd r = g.rigid.head(q);
+  std::vector<Eigen::MatrixXd> B;
+  for (double w : td.kernel_omega)
+    B.push_back(w == 0 ? Eigen::MatrixXd::Zero(keep, 1)
+                       : Eigen::MatrixXd(Phin.transpose() * (an.kernel_at(w).B * r)));
+  KernelOptions ko;
+  ko.t_trunc = td.kernel->t_trunc();
+  ko.dt = td.kernel->dt();
+  ko.allow_truncation = true;  // the block's own checks passed (RadiationAssembly)
+  const RetardationKernel kg = RetardationKernel::from_damping(td.kernel_omega, B, ko);
+  const double h = g.motion.dt;
+  const auto points = static_cast<Eigen::Index>(std::ceil(sc.simulation.duration / h)) + 2;
+  Eigen::VectorXd v(points);
+  for (Eigen::Index j = 0; j < points; ++j)
+    v[j] = ground::ground_at(g.motion, g.start, h * double(j)).velocity;
+  const auto kpoints = std::min<Eigen::Index>(points, static_cast<Eigen::Index>(kg.t_trunc() / h) + 1);
+  Eigen::MatrixXd ks(keep, kpoints);
+  for (Eigen::Index j = 0; j < kpoints; ++j) ks.col(j) = kg.at(h * double(j)).col(0);
+  const Eigen::Index n = td.system.M.rows();
+  g.radiation_load = Eigen::MatrixXd::Zero(n, points);
+  for (int i = 0; i < keep; ++i)  // force on eta_i: P_ii (the kernel's force on the normalised coordinate)
+    g.radiation_load.row(i) = -causal_convolution(ks.row(i).transpose(), v, h).transpose() / td.mode_scale[i];
+  g.radiation_dt = h;
+  const Eigen::Index p = td.system.F.cols();
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, p + n);
+  F.leftCols(p) = td.system.F;
+  F.rightCols(n).setIdentity();
+  td.system.F = F;
+  g.radiation_column = p;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::VectorXd row = g.radiation_load.row(k).transpose();
+    td.system.u.push_back(
+        LoadSignal::uniform_samples(0.0, h, std::vector<double>(row.data(), row.data() + row.size())));
+  }
+  td.load_heights.resize(static_cast<std::size_t>(p + n), std::numeric_limits<double>::quiet_NaN());
+}
+
 void add_ground_motion(TimeDomainModel& td, const EigenAnalysis& an, const Scenario& sc, GroundInput& g) {
   if (g.motion.acceleration.empty()) return;
   const int q = an.basis().size(), qs = an.sloshing().count();
   g.rigid = Eigen::VectorXd::Zero(q + qs);
   g.rigid.head(q) = rigid_translation(an.basis(), an.model().soil.rigid, sc.source_file, "earthquake");
-  // M_h as integrated (TimeDomainModel's integrated_matrices): frozen A(omega_0) or no sea water.
-  const bool frozen = sc.simulation.radiation == RadiationKind::Frozen && an.model().has_sea();
-  const FullMatrices fm = frozen ? full_matrices(an, an.external().added_mass(td.frozen_omega), true)
-                                 : full_matrices(an, Eigen::MatrixXd(), false);
+  // M_h as integrated (TimeDomainModel's integrated_matrices): frozen A(omega_0), A(inf) with the radiation
+  // memory, or no sea water.
+  const RadiationKind rad = sc.simulation.radiation;
+  const bool sea = an.model().has_sea() && rad != RadiationKind::None;
+  const FullMatrices fm =
+      !sea ? full_matrices(an, Eigen::MatrixXd(), false)
+           : full_matrices(an,
+                           rad == RadiationKind::Frozen ? an.external().added_mass(td.frozen_omega)
+                                                        : an.external().added_mass_infinity(),
+                           true);
   const Eigen::Index n = td.system.M.rows();
   g.modal_load = Eigen::VectorXd::Zero(n);
   g.modal_load.head(td.modes) = -td.Phi.transpose() * (fm.M * g.rigid);
@@ -119,6 +163,7 @@ void add_ground_motion(TimeDomainModel& td, const EigenAnalysis& an, const Scena
   g.column = p;
   td.system.u.push_back(LoadSignal::uniform_samples(g.start, g.motion.dt, g.motion.acceleration));
   td.load_heights.resize(static_cast<std::size_t>(p + 1), std::numeric_limits<double>::quiet_NaN());
+  if (td.kernel && sea) add_ground_radiation(td, an, sc, g);
 }
 
 void add_ground_section_rows(SectionLoadRows& rows, const GroundInput& g, const TowerGeometry& geometry,
@@ -155,7 +200,13 @@ GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& g,
     r.deck_acceleration.push_back(td.tip_displacement.dot(s.qdd) +
                                   g.deck_offset * td.tip_rotation.dot(s.qdd));
     r.deck_absolute_acceleration.push_back(r.deck_acceleration.back() + a.acceleration);
-    const double power = s.qd.dot(g.modal_load) * a.acceleration;
+    double power = s.qd.dot(g.modal_load) * a.acceleration;
+    if (g.radiation_column >= 0) {  // the radiation load of the ground's velocity, linear between its points
+      const double x = s.t / g.radiation_dt;
+      const auto i = std::min<Eigen::Index>(static_cast<Eigen::Index>(x), g.radiation_load.cols() - 2);
+      const double f = x - double(i);
+      power += s.qd.dot((1 - f) * g.radiation_load.col(i) + f * g.radiation_load.col(i + 1));
+    }
     if (j > 0) work += 0.5 * (power + prev_power) * (s.t - samples[j - 1].t);
     prev_power = power;
     r.work.push_back(work);

@@ -10,9 +10,15 @@
 // with M_h the integrated (b, beta) mass (frozen: A(omega_0); none: no sea water). The far water is at rest and
 // incompressible. a_g enters as one load channel, linear between the record's samples (uniform_samples): the
 // exact propagator integrates it exactly and CVODE through the same signal.
-// Not supported (InputError before the heavy work): rigid soil (the basis has no rigid translation), the
-// radiation memory (convolution, state-space: the radiation force of the ground's own velocity r u_g' would
-// need u_g' as an input), waves in the same run, heave (vertical motion is refused by the scenario stage).
+// With the radiation memory (convolution, state-space; M_h then holds A(inf)) the sea water's radiation force
+// acts on the absolute velocity too: the part of the ground's own velocity r u_g' is one more load per mode,
+//   g(t) = -P^T int_0^t K_g(t - s) u_g'(s) ds,   K_g(t) = (2/pi) int_0^omega_max Phi_n^T B(omega) r cos(omega t) d omega
+// on the run's kernel grid (the horizontal block's omega_max, d omega, dt, t_trunc), the convolution by the
+// trapezoid rule on the record's step (error O(h^2)), linear between its points (uniform_samples): exact for the
+// propagator as an input, not exact as a convolution. Under state-space radiation the fitted states carry the
+// relative velocity's part and this kernel the ground's.
+// Not supported (InputError before the heavy work): rigid soil (the basis has no rigid translation), waves in
+// the same run, heave (vertical motion is refused by the scenario stage).
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
@@ -34,7 +40,12 @@ struct GroundInput {
   Eigen::VectorXd rigid;        ///< r over (b, beta): the unit rigid translation (beta part 0)
   Eigen::VectorXd modal_load;   ///< -Phi^T M_h r over the DOFs: the load per m/s^2 of a_g
   Eigen::Index column = -1;     ///< load column of a_g in td.system.F
-  double deck_offset = 0;       ///< m, z_Cp: the top body's centre of gravity above the tower top (the deck)
+  /// The radiation load of the ground's velocity (radiation memory only): DOFs x points on step radiation_dt
+  /// from t = 0, in load columns radiation_column.. of td.system.F (identity rows).
+  Eigen::MatrixXd radiation_load;
+  double radiation_dt = 0;
+  Eigen::Index radiation_column = -1;
+  double deck_offset = 0;  ///< m, z_Cp: the top body's centre of gravity above the tower top (the deck)
   double acoustic_frequency = 0;  ///< Hz, c / (4 d) of the sea-water column (0 without sea)
   double acoustic_share = 0;      ///< share of the record's energy within a factor 1.25 of it
   std::vector<std::string> warnings;
