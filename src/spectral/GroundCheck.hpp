@@ -5,7 +5,7 @@
 // /energy/ground_work against /energy/kinetic + /energy/potential + /energy/radiated (the last holds the
 // dissipated and radiated work), at every sample. Both sides are trapezoid integrals on the samples, so they
 // agree to O((omega h)^2 / 12) of the energy at the response's frequencies omega and sample interval h:
-// measured 1.1e-3 (scenarios/draugen-earthquake.toml) and 5.8e-3 (monopile-earthquake) at h = 0.01 s.
+// measured 1.1e-3 (scenarios/draugen-earthquake.toml) and 6.3e-3 (monopile-earthquake) at h = 0.01 s.
 // Tolerance kGroundEnergyTolerance of the peak |W_g|.
 #include <string>
 
