@@ -3,6 +3,7 @@
 // shear and overturning moment, away from and at resonance, exact propagator and CVODE), the energy balance of
 // the relative motion under a real record, global equilibrium of the section loads, the exact integration of
 // the ground motion and its baseline correction, and the bad-input contract of [earthquake].
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -15,6 +16,7 @@
 
 #include "eigen/EigenAnalysis.hpp"
 #include "ground/GroundMotion.hpp"
+#include "ground/ResponseSpectrum.hpp"
 #include "model/ModelFile.hpp"
 #include "output/Hdf5File.hpp"
 #include "support/CliRun.hpp"
@@ -245,6 +247,48 @@ TEST_CASE("a real record: energy balance and global equilibrium of the relative 
   CHECK(fz.front() == 0.02);
   CHECK(fa.front() == Approx(deck_peak).epsilon(0.01));
   CHECK(f.units("/floor_spectrum/psa") == "m/s^2");
+  // Response-spectrum analysis (/ground/rsa): the rigid body's two modes (TwoDof, M2 x'' + C2 x' + K2 x =
+  // -[m, S] a_g), their damping phi^T C2 phi / (2 w), SD of the run's own record (/ground/acceleration: the same
+  // linear input on the samples) and SRSS / CQC with Der Kiureghian's rho written here. Tolerance 5e-3: the
+  // tower's flexibility moves the periods by ~1e-4, and a real record's SD changes steeply with T (measured
+  // 1.5e-3).
+  {
+    const TwoDof body;
+    const Eigen::Matrix2d M2{{body.m, body.S}, {body.S, body.I}}, K2{{kK11, 0}, {0, kK55}},
+        C2{{kC11, 0}, {0, kC55}};
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(K2, M2);
+    const auto ag = f.read("/ground/acceleration"), time = f.read("/time");
+    std::vector<double> w(2), z(2), sd(2), gamma(2);
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector2d phi = es.eigenvectors().col(i);  // M2-orthonormal
+      w[i] = std::sqrt(es.eigenvalues()[i]);
+      z[i] = phi.dot(C2 * phi) / (2 * w[i]);
+      gamma[i] = -phi.dot(Eigen::Vector2d(body.m, body.S));
+      sd[i] =
+          monotower::ground::response_spectrum(ag, time[1] - time[0], {2 * M_PI / w[i]}, {z[i]}).front().sd;
+    }
+    auto rho = [&](int i, int j) {
+      if (i == j) return 1.0;
+      const double r = w[j] / w[i];
+      return 8 * std::sqrt(z[i] * z[j]) * (z[i] + r * z[j]) * std::pow(r, 1.5) /
+             (std::pow(1 - r * r, 2) + 4 * z[i] * z[j] * r * (1 + r * r) +
+              4 * (z[i] * z[i] + z[j] * z[j]) * r * r);
+    };
+    for (const auto& [name, row] : std::vector<std::pair<std::string, Eigen::Vector2d>>{
+             {"tip_displacement", {1, kL}}, {"base_shear", {kK11, 0}}, {"overturning_moment", {0, kK55}}}) {
+      double R[2], srss = 0, cqc = 0;
+      for (int i = 0; i < 2; ++i)
+        R[i] = row.dot(es.eigenvectors().col(i)) * gamma[i] * sd[i], srss += R[i] * R[i];
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) cqc += rho(i, j) * R[i] * R[j];
+      const auto peaks = f.read("/ground/rsa/" + name + "/peaks");
+      REQUIRE(peaks.size() == 3);
+      INFO(name << ": SRSS " << peaks[0] << " (closed form " << std::sqrt(srss) << "), CQC " << peaks[1]
+                << " (" << std::sqrt(cqc) << "), time history " << peaks[2]);
+      CHECK(peaks[0] == Approx(std::sqrt(srss)).epsilon(5e-3));
+      CHECK(peaks[1] == Approx(std::sqrt(cqc)).epsilon(5e-3));
+    }
+  }
   const Eigen::MatrixXd sec_v = f.read_matrix("/loads/section_shear"),
                         sec_m = f.read_matrix("/loads/section_moment");
   const auto base_v = f.read("/loads/base_shear"), base_m = f.read("/loads/overturning_moment");

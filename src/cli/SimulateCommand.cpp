@@ -146,7 +146,8 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
               "discretisation (" +
                   richer_text + ")");
   };
-  const GroundRunRecord ground_record = record_ground(td, ground_input, res.samples);  // [earthquake]
+  const GroundRunRecord ground_record =
+      record_ground(td, ground_input, base_rows, res.samples);  // [earthquake]
   std::function<void(Hdf5File&)> extra = [&](Hdf5File& f) {
     write_base_loads(f, base_rows, base_loads);
     write_section_loads(f, section_rows, section_loads);

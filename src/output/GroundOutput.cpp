@@ -34,8 +34,9 @@ void write_ground_output(Hdf5File& f, const GroundInput& g, const GroundRunRecor
           "tower-top displacement in the fixed frame: /tip/displacement (relative) + u_g");
   f.write(
       "/energy/ground_work", r.work, "J",
-      "energy input by the ground in the relative frame: int q'^T (-Phi^T M_h r a_g) dt (trapezoid on the "
-      "samples); = kinetic + potential + radiated (and dissipated) of the relative motion");
+      "energy input by the ground in the relative frame: int q'^T (-Phi^T M_h r a_g + g) dt, g the radiation load "
+      "of the ground's velocity (trapezoid on the samples); = kinetic + potential + radiated (and dissipated) of "
+      "the relative motion");
   f.write("/deck/acceleration", r.deck_acceleration, "m/s^2",
           "acceleration of the top body's centre of gravity (z_Cp above the top) relative to the ground");
   f.write("/deck/absolute_acceleration", r.deck_absolute_acceleration, "m/s^2",
@@ -46,6 +47,21 @@ void write_ground_output(Hdf5File& f, const GroundInput& g, const GroundRunRecor
   write_spectrum_rows(
       f, "/ground/record_spectrum", r.record_spectrum,
       " of the prepared record (/ground/acceleration on its own samples), one row per period and damping");
+  const ModalCombination& c = r.combination;
+  if (!c.periods.empty()) {
+    f.write("/ground/rsa/periods", c.periods, "s",
+            "periods of the integrated system's modes (K phi = w^2 M phi)");
+    f.write("/ground/rsa/dampings", c.dampings, "1",
+            "modal damping phi^T C phi / (2 w) (radiation left out)");
+    f.write("/ground/rsa/participation", c.participation, "kg^0.5",
+            "Gamma_i = phi_i^T f_g, M-orthonormal modes");
+    for (const auto& q : c.quantities) {
+      f.write("/ground/rsa/" + q.name + "/modal", q.modal, q.units,
+              "modal peaks R_i = row . phi_i Gamma_i SD_i");
+      f.write("/ground/rsa/" + q.name + "/peaks", std::vector<double>{q.srss, q.cqc, q.time_history}, q.units,
+              "SRSS, CQC (Der Kiureghian 1981) with the record's own SD, and the time history's max |.|");
+    }
+  }
   f.attribute(
       "/ground", "coordinates",
       "relative to the ground: /tip/displacement, /tip/acceleration, /base, /modal, /loads, /energy/kinetic "

@@ -28,6 +28,7 @@
 #include "ground/ResponseSpectrum.hpp"
 #include "scenario/Scenario.hpp"
 #include "statespace/BaseLoads.hpp"
+#include "statespace/ModalCombination.hpp"
 #include "statespace/SectionLoadHistory.hpp"
 #include "statespace/TimeDomainModel.hpp"
 
@@ -79,9 +80,10 @@ struct GroundRunRecord {
   std::vector<ground::SpectrumRow> floor_spectrum;
   std::vector<ground::SpectrumRow>
       record_spectrum;  ///< of the prepared record a_g, the same periods and dampings
+  ModalCombination combination;  ///< response-spectrum analysis beside the time history (ModalCombination.hpp)
 };
 inline constexpr double kFloorDampings[] = {0.02, 0.05};
-GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& input,
+GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& input, const BaseLoadRows& base,
                               const std::vector<Sample>& samples);
 
 /// "peak |x| = v at t = ..." lines of the ground, the absolute tip acceleration, the base loads and the

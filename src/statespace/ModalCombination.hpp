@@ -1,0 +1,39 @@
+#pragma once
+// State-space stage: response-spectrum analysis beside an earthquake run's time history (issue 20, item 5;
+// ISO 19901-2 practice): the peaks of the tip displacement, base shear and overturning moment from the modes
+// of the integrated system (K phi = omega^2 M phi, M-orthonormal), each mode's peak
+//   R_i = row . phi_i Gamma_i SD(T_i, zeta_i),   Gamma_i = phi_i^T f_g   (f_g = -Phi^T M_h r, GroundMotionInput),
+// combined by SRSS, sqrt(sum R_i^2), and by CQC, sqrt(sum_ij rho_ij R_i R_j) with Der Kiureghian's (1981)
+//   rho_ij = 8 sqrt(z_i z_j) (z_i + r z_j) r^1.5 / ((1 - r^2)^2 + 4 z_i z_j r (1 + r^2) + 4 (z_i^2 + z_j^2) r^2),
+// r = omega_j / omega_i. The spectrum (stated): the 5 %-shaped SD of the run's own prepared record at each
+// mode's period and damping zeta_i = phi_i^T C phi_i / (2 omega_i) (the diagonal of C in the modes), by
+// ground/ResponseSpectrum. Approximate by construction: the off-diagonal damping, the radiation memory and the
+// radiation load of the ground's velocity are left out; the base loads are the spring parts k W(0), k W'(0).
+#include <string>
+#include <vector>
+
+#include "statespace/BaseLoads.hpp"
+#include "statespace/TimeDomainModel.hpp"
+
+namespace monotower {
+
+struct GroundInput;
+
+struct ModalCombination {
+  std::vector<double> periods, dampings;  ///< s, 1: of the modes used
+  std::vector<double> participation;      ///< Gamma_i, kg^0.5 (M-orthonormal modes)
+  struct Quantity {
+    std::string name, units;
+    std::vector<double> modal;                   ///< R_i
+    double srss = 0, cqc = 0, time_history = 0;  ///< peaks; time_history: max |.| of the run
+  };
+  std::vector<Quantity> quantities;  ///< tip_displacement, base_shear, overturning_moment (elastic soil)
+};
+
+/// rho_ij of the CQC rule (above).
+double cqc_correlation(double omega_i, double zeta_i, double omega_j, double zeta_j);
+
+ModalCombination combine_modes(const TimeDomainModel& td, const GroundInput& ground, const BaseLoadRows& base,
+                               const std::vector<Sample>& samples);
+
+}  // namespace monotower
