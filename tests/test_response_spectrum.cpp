@@ -201,11 +201,14 @@ TEST_CASE("bad records are refused in one line with exit 2") {
   }
 }
 
-TEST_CASE("response-spectrum writes the CSV and HDF5 tables with units") {
-  // The CSV's header row names the columns of issue 20; the same numbers as the library's rows (the file
-  // writes, it does not compute), PSA = w^2 SD checked on each row.
+TEST_CASE("response-spectrum writes the CSV table with units") {
+  // The CSV's header row names the columns of issue 20, the comment line their units; PSA = w^2 SD and
+  // PSV = w SD on each row, one row per period and damping (the HDF5 file: tests/py/test_response_spectrum_scipy.py).
   const fs::path dir = cli_run::work_dir("test_response_spectrum_files");
-  const fs::path rec = fs::path(MONOTOWER_SOURCE_DIR) / "tests/data/records/NIS090.AT2";
+  // A copy in the build tree: cli_run::run writes FILE.out and FILE.err beside its input.
+  const fs::path rec = dir / "NIS090.AT2";
+  fs::copy_file(fs::path(MONOTOWER_SOURCE_DIR) / "tests/data/records/NIS090.AT2", rec,
+                fs::copy_options::overwrite_existing);
   const fs::path csv = dir / "nis.csv";
   const cli_run::Run r =
       cli_run::run("response-spectrum", rec,
