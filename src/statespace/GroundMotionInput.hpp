@@ -71,16 +71,18 @@ struct GroundRunRecord {
   std::vector<double> acceleration, velocity, displacement;  ///< ground: m/s^2, m/s, m
   std::vector<double> tip_absolute_acceleration;             ///< m/s^2: tip (relative) + a_g
   std::vector<double> tip_absolute_displacement;             ///< m: tip (relative) + u_g
-  std::vector<double> deck_acceleration;           ///< m/s^2, relative: W''(L) + z_Cp W'''(L) of the samples
+  std::vector<double> deck_acceleration;  ///< m/s^2, relative: d^2/dt^2 (W(L) + z_Cp W'(L)) at the samples
   std::vector<double> deck_absolute_acceleration;  ///< m/s^2: deck_acceleration + a_g
-  std::vector<double> work;  ///< J: int q'^T (-Phi^T M_h r a_g) dt (trapezoid on the samples): energy input
+  /// J: int q'^T (-Phi^T M_h r a_g + g) dt (trapezoid on the samples): the ground's energy input
+  std::vector<double> work;
   /// Floor response spectra of deck_absolute_acceleration (the samples taken as a record, linear between
   /// them; ground/ResponseSpectrum): 100 periods 0.01-10 s (log), dampings kFloorDampings. Empty when the
   /// samples are not uniform.
   std::vector<ground::SpectrumRow> floor_spectrum;
-  std::vector<ground::SpectrumRow>
-      record_spectrum;  ///< of the prepared record a_g, the same periods and dampings
-  ModalCombination combination;  ///< response-spectrum analysis beside the time history (ModalCombination.hpp)
+  /// Of the prepared record a_g, the same periods and dampings.
+  std::vector<ground::SpectrumRow> record_spectrum;
+  /// The response-spectrum analysis beside the time history (ModalCombination.hpp).
+  ModalCombination combination;
 };
 inline constexpr double kFloorDampings[] = {0.02, 0.05};
 GroundRunRecord record_ground(const TimeDomainModel& td, const GroundInput& input, const BaseLoadRows& base,
