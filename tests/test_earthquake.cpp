@@ -5,6 +5,7 @@
 // the ground motion and its baseline correction, and the bad-input contract of [earthquake].
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -57,7 +58,13 @@ element_degree = 5
 element_max_length = 20.0
 )";
 
-fs::path dir() { return cli_run::work_dir("test_earthquake_files"); }
+/// One directory per test case: CTest runs the cases as parallel processes, and every case writes rigid.toml.
+fs::path dir() {
+  std::string name = Catch::getResultCapture().getCurrentTestName();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return cli_run::work_dir("test_earthquake_files/" + name);
+}
 
 /// The rigid body W(z) = u + theta z on the springs: M2 x'' + C2 x' + K2 x = -[m, S] a_g with
 /// m = mu L + M_p, S = mu L^2 / 2 + M_p L, I_O = mu L^3 / 3 + M_p L^2 (Chopra, "Dynamics of Structures",

@@ -90,7 +90,7 @@ bool number_after(const std::string& line, const std::string& label, double& v) 
 
 GroundRecord read_csv(const RecordRequest& q) {
   std::ifstream in(q.file);
-  if (!in) throw InputError(q.origin, q.key, quoted(q.file), "cannot be read");
+  if (!in) throw InputError(q.origin, q.key, "\"" + q.file + "\"", "cannot be read");
   GroundRecord r;
   r.source = q.file;
   std::vector<double> time;
@@ -202,7 +202,7 @@ GroundRecord read_hdf5(const RecordRequest& q) {
       r.dt = uniform_step(time, q.file, tname);
     }
   } catch (const H5::Exception&) {
-    throw InputError(q.origin, q.key, quoted(q.file), "is not a readable HDF5 file");
+    throw InputError(q.origin, q.key, "\"" + q.file + "\"", "is not a readable HDF5 file");
   }
   if (units.empty())
     throw InputError(q.file, q.dataset, "no units attribute",
@@ -278,7 +278,7 @@ GroundRecord parse_at2(const std::string& text, const std::string& name) {
 GroundRecord read_ground_record(const RecordRequest& q) {
   if (ends_with(q.file, ".at2")) {
     std::ifstream in(q.file);
-    if (!in) throw InputError(q.origin, q.key, quoted(q.file), "cannot be read");
+    if (!in) throw InputError(q.origin, q.key, "\"" + q.file + "\"", "cannot be read");
     std::stringstream text;
     text << in.rdbuf();
     return parse_at2(text.str(), q.file);
