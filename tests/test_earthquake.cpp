@@ -437,3 +437,34 @@ TEST_CASE("in water: the time domain under harmonic ground motion against transf
     }
   }
 }
+
+TEST_CASE("a campaign over an earthquake parameter runs and is linear in the record's scale") {
+  // scenarios/campaigns/monopile-earthquake-soil.toml shortened (one soil value, 20 s): a campaign runs the
+  // earthquake scenario through simulate and verify (the energy balance). Source of the check: the system is
+  // linear, so absmax(tip) at scale 1 is twice that at scale 0.5 (to rounding, 1e-9).
+  std::string text = cli_run::read_file(fs::path(MONOTOWER_SOURCE_DIR) /
+                                        "scenarios/campaigns/monopile-earthquake-soil.toml");
+  text = cli_run::replaced(text, "values = [3.0e8, 5.0e8, 8.0e8]", "values = [5.0e8]");
+  text = cli_run::replaced(text, "simulation.duration=40", "simulation.duration=20");
+  text = cli_run::replaced(
+      text, "scenario = \"../monopile-earthquake.toml\"",
+      "scenario = \"" + (fs::path(MONOTOWER_SOURCE_DIR) / "scenarios/monopile-earthquake.toml").string() +
+          "\"");
+  const fs::path c = dir() / "campaign.toml", out = dir() / "campaign.h5";
+  write_file(c, text);
+  const cli_run::Run r = cli_run::run("campaign", c, {"-o", out.string(), "-j", "1"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const monotower::Hdf5Reader f(out.string());
+  const Eigen::MatrixXd v = f.read_matrix("/outputs/values");
+  const auto names = f.read_strings("/outputs/names");
+  REQUIRE(v.rows() == 2);
+  std::size_t tip = 0, passed = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == "absmax(tip/displacement)") tip = i;
+    if (names[i] == "verification/passed") passed = i;
+  }
+  CHECK(v(1, Eigen::Index(tip)) == Approx(2 * v(0, Eigen::Index(tip))).epsilon(1e-9));
+  CHECK(v(0, Eigen::Index(passed)) == 1);
+  CHECK(v(1, Eigen::Index(passed)) == 1);
+}
