@@ -1,7 +1,7 @@
 #pragma once
 // Scenario stage: the [earthquake] table of a scenario (issue 20; docs/theory/earthquakes.md), read and checked
-// before any heavy work. THE table of its keys is earthquake_keys() (EarthquakeSettings.cpp): name, SI unit,
-// default, allowed values and a one-line description, for the loader's schema and the manual's reference.
+// before any heavy work. Its keys are rows of THE scenario-key table (scenario/ScenarioKeys.cpp: unit, default,
+// allowed values, meaning), which the loader's schema and the manual's reference read.
 #include <string>
 #include <vector>
 
@@ -10,15 +10,6 @@ namespace monotower {
 class TomlReader;
 
 enum class BaselineCorrection { None, Linear };
-
-struct EarthquakeKey {
-  const char* key;           ///< dotted path, "earthquake.scale"
-  const char* unit;          ///< SI unit; "1" for a ratio, "" for strings
-  const char* default_text;  ///< the default as written in a scenario ("" when required)
-  const char* allowed;       ///< the allowed values or range
-  const char* description;   ///< one line
-};
-const std::vector<EarthquakeKey>& earthquake_keys();
 
 struct EarthquakeSettings {
   bool present = false;  ///< [earthquake] given

@@ -12,6 +12,7 @@
 #include "core/IndependentJobs.hpp"
 #include "core/SymmetricPart.hpp"
 #include "scenario/ScenarioLimits.hpp"
+#include "timedomain/FitStore.hpp"
 
 namespace monotower {
 namespace {
@@ -31,7 +32,6 @@ void fill_damping_cache(std::map<double, Eigen::MatrixXd>& cache, const std::vec
 /// The block-diagonal kernel of all blocks (on the finest dt, to the longest t_trunc; a block is
 /// zero beyond its own t_trunc, where it has decayed below the limit).
 RetardationKernel merge_blocks(const std::vector<BlockKernel>& blocks, int n) {
-  if (blocks.size() == 1) return *blocks.front().kernel;
   double dt = blocks.front().kernel->dt(), T = 0;
   for (const auto& b : blocks) dt = std::min(dt, b.kernel->dt()), T = std::max(T, b.kernel->t_trunc());
   const long ns = std::lround(T / dt);
@@ -168,9 +168,11 @@ BlockKernel block_kernel(const std::string& name, const std::function<Eigen::Mat
   }
 }
 
-void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int n, TimeDomainModel& td) {
+void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int n, TimeDomainModel& td,
+                        const FitStore* store) {
   for (const auto& b : blocks) td.kernel_checks.push_back(b.check);
-  td.kernel = std::make_shared<RetardationKernel>(merge_blocks(blocks, n));
+  td.kernel = blocks.size() == 1 ? blocks.front().kernel  // shared, not copied
+                                 : std::make_shared<RetardationKernel>(merge_blocks(blocks, n));
   if (kind == RadiationKind::Convolution) {
     td.system.radiation.model = RadiationModel::Convolution;
     td.system.radiation.kernel = td.kernel;
@@ -189,7 +191,7 @@ void assemble_radiation(std::vector<BlockKernel> blocks, RadiationKind kind, int
   for (const auto& b : blocks) {
     fo.check_omega.clear();  // passivity grid: [0, 2 omega_max of the block's B(omega)]
     for (int i = 0; i <= 4000; ++i) fo.check_omega.push_back(2 * b.check.omega_max * i / 4000);
-    fits.push_back(fit_state_space(*b.kernel, fo));
+    fits.push_back(fit_state_space(*b.kernel, fo, store));
     const double shift = std::max(0.0, -fits.back().min_damping_eig);
     const Eigen::Index mb = b.kernel->dim();
     const Eigen::MatrixXd Pb = td.system.radiation.P.middleRows(at, mb);
