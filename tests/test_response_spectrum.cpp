@@ -11,6 +11,7 @@
 #include "core/Errors.hpp"
 #include "ground/GroundRecord.hpp"
 #include "ground/ResponseSpectrum.hpp"
+#include "output/Hdf5File.hpp"
 #include "support/CliRun.hpp"
 
 namespace {
@@ -267,4 +268,54 @@ TEST_CASE("synthetic-record: the seed fixes the record and its spectrum matches 
     INFO("T = " << row.period << " s: PSA " << row.psa << ", target " << target(row.period));
     CHECK(std::abs(row.psa / target(row.period) - 1) < 0.15);
   }
+}
+
+TEST_CASE("CSV and HDF5 records with their units read to the same samples") {
+  // One signal in m/s^2 written as a two-column CSV in cm/s^2 (header units), a one-column CSV in g (units and
+  // dt given), an HDF5 dataset with units and dt attributes and one with a time dataset beside it: the same
+  // samples (to the decimal rounding of the text files, 1e-12) and step.
+  const fs::path dir = cli_run::work_dir("test_response_spectrum_files");
+  std::vector<double> a(50);
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::sin(0.3 * double(i)) * 2.5;
+  const double dt = 0.02, g = ground::kStandardGravity;
+  {
+    std::ofstream two(dir / "two.csv"), one(dir / "one.csv");
+    two << "time [s],acceleration [cm/s^2]\n";
+    one << "# acceleration only\n";
+    two.precision(17);
+    one.precision(17);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      two << dt * double(i) << "," << 100 * a[i] << "\n";
+      one << a[i] / g << "\n";
+    }
+  }
+  {
+    monotower::Hdf5File f((dir / "rec.h5").string());
+    f.write("/acceleration", a, "m/s^2");
+    f.attribute("/acceleration", "dt", dt);
+    std::vector<double> t(a.size()), a_g(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) t[i] = dt * double(i), a_g[i] = a[i] / g;
+    f.write("/motion/acceleration", a_g, "g");
+    f.write("/motion/time", t, "s");
+    f.commit();
+  }
+  ground::RecordRequest q2, q1, h1, h2;
+  q2.file = (dir / "two.csv").string();
+  q1.file = (dir / "one.csv").string(), q1.units = "g", q1.dt = dt;
+  h1.file = h2.file = (dir / "rec.h5").string();
+  h2.dataset = "/motion/acceleration";
+  for (const auto* q : {&q2, &q1, &h1, &h2}) {
+    const ground::GroundRecord r = ground::read_ground_record(*q);
+    INFO(q->file << " " << q->dataset);
+    REQUIRE(r.acceleration.size() == a.size());
+    CHECK(r.dt == Approx(dt).epsilon(1e-12));
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK(r.acceleration[i] == Approx(a[i]).margin(1e-12));
+  }
+  // A one-column CSV without its step, or without units: refused naming the option.
+  ground::RecordRequest bad = q1;
+  bad.dt = 0;
+  CHECK_THROWS_WITH(ground::read_ground_record(bad), Catch::Contains("dt") && Catch::Contains("time step"));
+  bad = q1;
+  bad.units = "";
+  CHECK_THROWS_WITH(ground::read_ground_record(bad), Catch::Contains("units"));
 }
