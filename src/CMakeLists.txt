@@ -24,9 +24,13 @@
 #                                        generalised modes, K(t)), the foreign tables and the comparison (issue 22)
 #   output       statespace exchange     HDF5/CSV/JSON writers (write, never compute)
 #   spectral     output                  FFT, matrix pencil, verify
-#   campaign     spectral                samples of a campaign file through eigen or simulate + verify;
+#   run          spectral response       the pipelines of one run (eigen report, rao, simulate + verify) as
+#                                        functions from checked inputs to results in memory; writing the
+#                                        files is a separate step (cli, campaign and the Python module call it)
+#   campaign     run                     samples of a campaign file through eigen or simulate + verify;
 #                                        MPI (optional) only in campaign/Transport.cpp
 #   cli          everything              the executable
+#   python       everything but cli      the Python module monotower (src/python/CMakeLists.txt; optional)
 function(monotower_stage name)
   cmake_parse_arguments(ARG "" "" "STAGES;PACKAGES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -61,7 +65,8 @@ monotower_stage(statespace STAGES eigen loads scenario timedomain waves ground P
 monotower_stage(exchange STAGES eigen timedomain)
 monotower_stage(output STAGES statespace exchange PACKAGES hdf5::hdf5_cpp hdf5::hdf5 hdf5::hdf5_hl)
 monotower_stage(spectral STAGES output PACKAGES PkgConfig::FFTW3)
-monotower_stage(campaign STAGES spectral)
+monotower_stage(run STAGES spectral response)
+monotower_stage(campaign STAGES run)
 # MPI is optional (campaign runs share samples among ranks); Debian's OpenMPI comes with libsundials-dev.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
@@ -81,10 +86,14 @@ target_link_libraries(monotower_core INTERFACE mt_campaign mt_response mt_ground
 # The allowed dependencies, for tools/check_layering.py.
 get_property(layers GLOBAL PROPERTY MONOTOWER_LAYERS)
 string(REPLACE ";" "\n" layers_text "${layers}")
-file(WRITE ${CMAKE_BINARY_DIR}/layers.txt "${layers_text}\n")
+# The Python module is a front end like cli (not a stage library) that may use every stage but cli.
+file(WRITE ${CMAKE_BINARY_DIR}/layers.txt "${layers_text}\npython:campaign\n")
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(monotower ${cli_sources})
 target_link_libraries(monotower PRIVATE monotower_core CLI11::CLI11)
 # The executable lives at build/monotower (README's commands use that path).
 set_target_properties(monotower PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python module (MONOTOWER_PYTHON=AUTO|ON|OFF).
+add_subdirectory(python)
