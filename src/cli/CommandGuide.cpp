@@ -48,6 +48,13 @@ const std::vector<CommandGuide> kGuides = {
      "docs/guide/exchange.md"},
     {"compare-hydro", "monotower compare-hydro models/draugen.toml output/draugen.1 output/draugen.3",
      "docs/guide/exchange.md"},
+    {"response-spectrum",
+     "monotower response-spectrum tests/data/records/NIS090.AT2 --damping 0.02,0.05 -o out.csv",
+     "docs/theory/earthquakes.md"},
+    {"synthetic-record", "monotower synthetic-record --seed 1 -o output/synthetic.csv",
+     "docs/theory/earthquakes.md"},
+    {"transfer", "monotower transfer models/monopile.toml -o output/monopile-transfer.csv",
+     "docs/theory/earthquakes.md"},
 };
 
 /// "campaign merge" for the subcommand merge of campaign; "" for the root.

@@ -12,6 +12,7 @@
 #include "core/Errors.hpp"
 #include "core/ProgressLine.hpp"
 #include "eigen/DiscretisationError.hpp"
+#include "output/GroundOutput.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/LoadsOutput.hpp"
 #include "output/WaveOutput.hpp"
@@ -40,12 +41,16 @@ std::unique_ptr<SimulationRun> simulate_run(const Scenario& scenario, const Anal
                                      sc.simulation.duration, sc.simulation.sample_interval);
   const waves::WavePlan& wave_plan = run->wave_plan;
   for (const auto& w : wave_plan.warnings) warn("warning: " + w);
+  // [earthquake] (issue 20): the record read, prepared and checked before the heavy work.
+  run->ground = plan_ground_motion(sc);
+  for (const auto& w : run->ground.warnings) warn("warning: " + w);
   run->analysis = std::make_unique<EigenAnalysis>(sc.model, opt, std::move(hydro));
   EigenAnalysis& an = *run->analysis;
   if (sc.waves.kind != WaveKind::None && sc.waves.excitation == WaveExcitationKind::Trefftz)
     an.hydro().require_excitation(sc.source_file, "waves.excitation");
   run->td = build_time_domain(an, sc, hooks.fits);
   TimeDomainModel& td = run->td;
+  add_ground_motion(td, an, sc, run->ground);  // [earthquake]: the a_g load channel
   run->reported_modes = std::min(td.modes, 12);
   run->coupled = an.coupled_modes(run->reported_modes);
   if (richer_hydro) {  // DiscretisationError.hpp
@@ -81,6 +86,7 @@ std::unique_ptr<SimulationRun> simulate_run(const Scenario& scenario, const Anal
   // [section_loads] heights: equilibrium of the part above (statespace/SectionLoadHistory), with the
   // hydrodynamic loads above a wet height from the samples (statespace/WetSectionHistory).
   run->section_rows = section_load_rows(td, an.geometry(), an.basis(), sc.section_heights);
+  add_ground_section_rows(run->section_rows, run->ground, an.geometry(), an.basis());  // [earthquake]
   SampleRecorder records(td, expected);
   BaseLoadRecorder base_recorder(run->base_rows, expected);
   SectionLoadRecorder section_recorder(run->section_rows, td.system, expected);
@@ -101,12 +107,13 @@ std::unique_ptr<SimulationRun> simulate_run(const Scenario& scenario, const Anal
       last_call = now;
     }
   };
-  run->result =
-      integrate(td.system, td.q0, td.v0, set, on_sample, has_wet_sections(sc.model, sc.section_heights));
+  // An earthquake run keeps its samples too (its /ground records and spectra are made from them after the run).
+  run->result = integrate(td.system, td.q0, td.v0, set, on_sample,
+                          has_wet_sections(sc.model, sc.section_heights) || run->ground.column >= 0);
   const IntegrationResult& res = run->result;
   run->record = records.finish();
-  run->global_error = measure_global_error(td.system, td.q0, td.v0, set, run->record.time,
-                                           run->record.tip, td.tip_displacement);
+  run->global_error = measure_global_error(td.system, td.q0, td.v0, set, run->record.time, run->record.tip,
+                                           td.tip_displacement);
   run->base_loads = base_recorder.finish();
   run->section_loads = section_recorder.finish();
   std::vector<std::string> wet_notes;
@@ -117,6 +124,8 @@ std::unique_ptr<SimulationRun> simulate_run(const Scenario& scenario, const Anal
   if (wave_recorder)
     run->wave_record = std::make_shared<const WaveRunRecord>(
         wave_recorder->finish(wave_plan, run->wave_excitation, run->base_rows));
+  if (run->ground.column >= 0)  // [earthquake]
+    run->ground_record = record_ground(td, run->ground, run->base_rows, res.samples);
   return run;
 }
 
@@ -132,6 +141,7 @@ void write_simulation_run(const SimulationRun& run, const std::string& path, boo
     write_base_loads(f, run.base_rows, run.base_loads);
     write_section_loads(f, run.section_rows, run.section_loads);
     if (run.wave_record) write_wave_output(f, run.wave_plan, *run.wave_record);
+    if (run.ground.column >= 0) write_ground_output(f, run.ground, run.ground_record);  // [earthquake]
     write_errors(f);
   };
   const Scenario& sc = run.scenario;  // the file's content does not depend on `path` (Python copies it)
@@ -170,6 +180,10 @@ void simulate_scenario(const Scenario& sc, const AnalysisOptions& opt,
     std::cout << fmt::format("{}: {} samples to t = {:.3f} s, {} retained modes, radiation {}, {} -> {}\n",
                              sc.name, run->record.time.size(), res.last_good_time, run->td.modes,
                              name_of(sim.radiation, kRadiationNames), res.stats.describe(), sc.output_file);
+  if (report && run->ground.column >= 0)  // [earthquake] (issue 20): the peaks and their times
+    for (const auto& l : ground_peak_lines(run->ground_record, res.samples, run->base_loads,
+                                           run->section_loads, run->section_rows.heights))
+      std::cout << l << "\n";
   const GlobalError& ge = run->global_error;
   if (report && ge.available) {
     std::cout << fmt::format(

@@ -15,6 +15,7 @@
 #include "scenario/Scenario.hpp"
 #include "spectral/RunVerification.hpp"
 #include "statespace/BaseLoads.hpp"
+#include "statespace/GroundMotionInput.hpp"
 #include "statespace/SectionLoadHistory.hpp"
 #include "statespace/TimeDomainModel.hpp"
 #include "statespace/WaveInput.hpp"
@@ -67,6 +68,8 @@ struct SimulationRun {
   std::shared_ptr<const waves::WaveHistory> wave_history;  // nullptr: no [waves]
   Eigen::MatrixXcd wave_excitation;                        // X at the wave components
   std::shared_ptr<const WaveRunRecord> wave_record;        // nullptr: no [waves]
+  GroundInput ground;             // [earthquake] (statespace/GroundMotionInput): column < 0 without
+  GroundRunRecord ground_record;  // the ground, absolute response, spectra, modal combination
 };
 
 /// The simulate pipeline on a loaded scenario, in memory. Bad input (InputError) is found before the

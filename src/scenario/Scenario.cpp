@@ -145,7 +145,8 @@ Scenario load_scenario_text(const std::string& toml_text, const std::string& pat
     }
   }
 
-  s.waves = read_wave_settings(r, path);  // [waves] (scenario/WaveSettings.cpp)
+  s.waves = read_wave_settings(r, path);             // [waves] (scenario/WaveSettings.cpp)
+  s.earthquake = read_earthquake_settings(r, path);  // [earthquake] (scenario/EarthquakeSettings.cpp)
 
   // [simulation]
   auto& sim = s.simulation;

@@ -116,6 +116,26 @@ const std::vector<ScenarioKey>& scenario_keys() {
       {"waves.dataset", false, "", "\"/elevation\"", "an HDF5 dataset", "dataset of the record (HDF5)"},
       {"waves.sample_rate", false, "Hz", "0 (from the CSV time column or the HDF5 attribute)", ">= 0",
        "sample rate of the record"},
+      // [earthquake] (issue 20; read by scenario/EarthquakeSettings.cpp, docs/theory/earthquakes.md)
+      {"earthquake", true, "", "none", "",
+       "horizontal ground acceleration along the motion plane, from a record (an earthquake run)"},
+      {"earthquake.file", false, "", "required", "an existing PEER .AT2, CSV or HDF5 (.h5) file",
+       "the record, relative to the scenario's folder (AT2 in units of g, both header layouts)"},
+      {"earthquake.units", false, "", "\"\" (the file says)", "\"g\", \"m/s^2\", \"cm/s^2\"",
+       "acceleration units of a CSV or HDF5 record that does not state them"},
+      {"earthquake.dt", false, "s", "0 (the file says)", ">= 0", "time step of a one-column CSV record"},
+      {"earthquake.dataset", false, "", "\"acceleration\"", "an HDF5 dataset",
+       "the acceleration of an HDF5 record"},
+      {"earthquake.scale", false, "1", "1", "finite, not 0; not with target_pga",
+       "factor on the baseline-corrected acceleration"},
+      {"earthquake.target_pga", false, "m/s^2", "0 (use scale)", ">= 0",
+       "peak ground acceleration after scaling (replaces scale)"},
+      {"earthquake.start", false, "s", "0", ">= 0",
+       "simulation time of the record's first sample (the ground at rest before)"},
+      {"earthquake.baseline", false, "", "\"linear\"", "\"none\", \"linear\"",
+       "baseline correction: a line c0 + c1 t off the acceleration, least squares on the velocity"},
+      {"earthquake.vertical_file", false, "", "none", "refused (exit 2)",
+       "vertical ground motion: not supported (heave through the soil and the water column is out of scope)"},
   };
   return keys;
 }
