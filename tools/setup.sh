@@ -23,7 +23,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build --target monotower
+# The executable, and the Python module when CMake found pybind11 (MONOTOWER_PYTHON=AUTO): after this
+# command `PYTHONPATH=build/python /usr/bin/python3 -c "import monotower"` works (docs/guide/python.md).
+targets=(monotower)
+if cmake --build build --target help 2>/dev/null | grep "monotower_python" >/dev/null; then targets+=(monotower_python); fi
+cmake --build build --target "${targets[@]}"
 
 if [ "${1:-}" != "--no-run" ]; then
   # The main job, end to end: the Draugen free decay (output/draugen-free-decay.h5), its spectral check
