@@ -43,6 +43,13 @@ def main():
     for b in bad:
         print(b)
     print(f"layering: {len(bad)} forbidden includes")
+    layers = pathlib.Path(sys.argv[2])
+    cmake_lists = src / "CMakeLists.txt"
+    if bad and cmake_lists.exists() and layers.stat().st_mtime < cmake_lists.stat().st_mtime:
+        # The stage list is copied at configure time: a build folder configured before a stage was added
+        # checks against the old list.
+        print(f"layering: {layers} is older than {cmake_lists}: re-run cmake on this build folder "
+              f"(cmake -S . -B {layers.parent}) and check again")
     return 1 if bad else 0
 
 
