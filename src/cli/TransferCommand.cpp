@@ -16,7 +16,7 @@
 #include "core/Errors.hpp"
 #include "output/Hdf5File.hpp"
 #include "output/TextFile.hpp"
-#include "response/FrequencyResponse.hpp"
+#include "run/TransferRun.hpp"
 
 namespace monotower {
 namespace {
@@ -27,11 +27,6 @@ struct TransferArgs {
   std::string output = "output/transfer.csv";
   std::vector<double> heights;
   bool dashpots = false;
-};
-
-struct Channel {
-  std::string name, units;
-  Eigen::VectorXcd H;
 };
 
 int run_transfer(const TransferArgs& a) {
@@ -46,29 +41,12 @@ int run_transfer(const TransferArgs& a) {
   const OpenedHydro hydro = a.model.open_hydro_for(model);
   EigenAnalysis an(model, a.model.analysis(), hydro.database);
   const Eigen::VectorXd omega = Eigen::Map<const Eigen::VectorXd>(grid.data(), Eigen::Index(grid.size()));
-  ResponseOptions ro;
-  ro.ground = true;
-  ro.soil_dashpots = a.dashpots;
-  ro.heights = a.heights;
-  const FrequencyResponse r = frequency_response(an, omega, ro);
+  TransferRequest request;
+  request.soil_dashpots = a.dashpots;
+  request.heights = a.heights;
+  const std::vector<TransferChannel> c = transfer_run(an, omega, request);
   store_hydro(hydro);
-  std::vector<Channel> c = {{"tip", "m/(m/s^2)", r.tip},
-                            {"tip_acceleration", "1", r.tip_acceleration},
-                            {"tip_absolute_acceleration", "1", (r.tip_acceleration.array() + 1.0).matrix()},
-                            {"wall_elevation", "m/(m/s^2)", r.wall_elevation}};
-  if (r.base_loads) {
-    c.push_back({"base_shear", "N/(m/s^2)", r.base_shear});
-    c.push_back({"overturning_moment", "N m/(m/s^2)", r.overturning_moment});
-  }
-  for (std::size_t h = 0; h < a.heights.size(); ++h) {
-    c.push_back({fmt::format("section_shear_z{:g}", a.heights[h]), "N/(m/s^2)",
-                 r.section_shear.col(Eigen::Index(h))});
-    c.push_back({fmt::format("section_moment_z{:g}", a.heights[h]), "N m/(m/s^2)",
-                 r.section_moment.col(Eigen::Index(h))});
-  }
-  const std::string convention =
-      "per m/s^2 of horizontal ground acceleration a_g = Re{exp(-i omega t)}; displacements and the tip "
-      "acceleration relative to the ground except tip_absolute_acceleration";
+  const std::string convention = kTransferConvention;
   if (h5) {
     Hdf5File f(a.output);
     f.attribute("/", "model", model.source_text);
