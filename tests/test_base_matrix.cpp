@@ -13,6 +13,7 @@
 #include "model/ModelFile.hpp"
 #include "reference/CoupledSpringBeam.hpp"
 #include "structure/SoilSprings.hpp"
+#include "support/SpringTowerModel.hpp"
 
 using namespace monotower;
 
@@ -21,36 +22,13 @@ namespace {
 // mudline matrix of BModes' example (docs/examples/CS_Monopile.bmi, mooring_K rows 1 and 5) with a base
 // body of 1e5 kg at z_c = -5 m, 2e6 kg m^2 about its centre, and an added-mass matrix.
 std::string coupled_model(const std::string& extra = "") {
-  return R"(name = "coupled springs"
-[environment]
-gravity = 0.0
-sea_depth = 0.0
-[tower]
-length = 60.0
-caisson_height = 1.2
-shaft_bottom = 0.6
-inner_liquid_level = 0.6
-profile = [[0.0, 3.0, 2.97], [60.0, 3.0, 2.97]]
-[tower.sections]
-interpolation = "linear"
-z = [0.0, 60.0]
-mass_per_length = [5000.0, 5000.0]
-bending_stiffness = [4.0e11, 4.0e11]
-[soil]
-base_stiffness = [[2574800000.0, -22532500000.0], [-22532500000.0, 262912300000.0]]
-base_mass = 1.0e5
-base_centre_of_mass = -5.0
-base_inertia = 2.0e6
-base_added_mass = [[3.0e5, -1.0e6], [-1.0e6, 2.0e7]]
-)" + extra +
-         R"(
-[top_body]
-mass = 2.0e5
-[discretisation]
-basis = "elements"
-element_degree = 9
-element_max_length = 6.0
-)";
+  return test_models::spring_tower_toml(
+      "coupled springs", "4.0e11",
+      "base_stiffness = [[2574800000.0, -22532500000.0], [-22532500000.0, 262912300000.0]]\n"
+      "base_mass = 1.0e5\nbase_centre_of_mass = -5.0\nbase_inertia = 2.0e6\n"
+      "base_added_mass = [[3.0e5, -1.0e6], [-1.0e6, 2.0e7]]\n" +
+          extra,
+      9, "6.0");
 }
 }  // namespace
 

@@ -22,6 +22,7 @@
 #include "output/Hdf5File.hpp"
 #include "support/CliRun.hpp"
 #include "support/CylinderModel.hpp"
+#include "support/SpringTowerModel.hpp"
 
 namespace {
 
@@ -32,31 +33,9 @@ using cd = std::complex<double>;
 // ~100 times the rocking frequency: rigid to ~1e-4 of the response), on uncoupled base springs and dashpots,
 // in air, without gravity.
 constexpr double kL = 60, kMu = 5000, kTop = 2e5, kK11 = 2.5e9, kK55 = 2.6e11, kC11 = 3e6, kC55 = 1.5e9;
-const char* kRigidModel = R"(name = "rigid tower on springs"
-[environment]
-gravity = 0.0
-sea_depth = 0.0
-[tower]
-length = 60.0
-caisson_height = 1.2
-shaft_bottom = 0.6
-inner_liquid_level = 0.6
-profile = [[0.0, 3.0, 2.97], [60.0, 3.0, 2.97]]
-[tower.sections]
-interpolation = "linear"
-z = [0.0, 60.0]
-mass_per_length = [5000.0, 5000.0]
-bending_stiffness = [4.0e16, 4.0e16]
-[soil]
-base_stiffness = [[2.5e9, 0.0], [0.0, 2.6e11]]
-base_damping = [[3.0e6, 0.0], [0.0, 1.5e9]]
-[top_body]
-mass = 2.0e5
-[discretisation]
-basis = "elements"
-element_degree = 5
-element_max_length = 20.0
-)";
+const std::string kRigidModel = test_models::spring_tower_toml(
+    "rigid tower on springs", "4.0e16",
+    "base_stiffness = [[2.5e9, 0.0], [0.0, 2.6e11]]\nbase_damping = [[3.0e6, 0.0], [0.0, 1.5e9]]", 5, "20.0");
 
 /// One directory per test case: CTest runs the cases as parallel processes, and every case writes rigid.toml.
 fs::path dir() {
