@@ -1,5 +1,6 @@
 #include "output/FitStoreFile.hpp"
 
+#include <array>
 #include <filesystem>
 #include <iostream>
 
@@ -8,10 +9,11 @@
 namespace monotower {
 
 namespace {
-// The scalars of a fit, in this order, as /fit/scalars.
-std::vector<double*> scalars_of(RadiationStateSpace& f) {
-  return {&f.era_dt,          &f.fit_error,        &f.max_pole_real,
-          &f.min_damping_eig, &f.max_damping_norm, &f.min_damping_omega};
+// The scalars of a fit, in this order, as /fit/scalars (pointers to const to write them, to set to read).
+template <class Fit>
+auto scalars_of(Fit& f) {
+  return std::array<decltype(&f.era_dt), 6>{&f.era_dt,          &f.fit_error,        &f.max_pole_real,
+                                            &f.min_damping_eig, &f.max_damping_norm, &f.min_damping_omega};
 }
 }  // namespace
 
@@ -44,9 +46,8 @@ std::optional<RadiationStateSpace> FitStoreFile::load(const std::string& key) co
 void FitStoreFile::save(const std::string& key, const RadiationStateSpace& fit) const {
   try {
     Hdf5File f(path_of(key));
-    RadiationStateSpace copy = fit;
     std::vector<double> s;
-    for (const double* v : scalars_of(copy)) s.push_back(*v);
+    for (const double* v : scalars_of(fit)) s.push_back(*v);
     f.write("/fit/A", fit.A, "1/s", "state matrix of x' = A x + B v, f_r = C x (RadiationStateSpace)");
     f.write("/fit/B", fit.B, "1", "input matrix (mass-normalised modal velocities)");
     f.write("/fit/C", fit.C, "1/s", "output matrix (mass-normalised modal forces)");
